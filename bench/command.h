@@ -1,0 +1,21 @@
+// The subcommands of `pegaso`: each adds itself to the app and, when chosen,
+// leaves its runner in *selected. A runner returns the process exit code.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace pegaso::cli {
+
+using Runner = std::function<int()>;
+
+// Exit codes (DESIGN.md).
+constexpr int kOk = 0;
+constexpr int kRuntimeFailure = 1;
+constexpr int kBadInput = 2;
+constexpr int kGateFailed = 3;
+
+void addCheck(CLI::App& app, Runner* selected);
+void addRun(CLI::App& app, Runner* selected);
+
+}  // namespace pegaso::cli

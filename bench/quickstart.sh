@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# pegaso's one-command setup: install what is missing, build, then either run
+# the default scenario (`run`) or the whole test suite (`test`). Idempotent.
+# Environment: PEGASO_BUILD (build folder, default build), PEGASO_SANITIZE=ON
+# (ASan+UBSan build), PEGASO_WERROR=ON (warnings are errors).
+set -euo pipefail
+mode=${1:-}
+case "$mode" in run|test) ;; *) echo "usage: bench/quickstart.sh run|test" >&2; exit 2;; esac
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$root"
+
+packages=(g++ cmake make pkg-config libmujoco-dev libosmesa6-dev libopencv-dev libfcl-dev
+  libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev libyaml-cpp-dev nlohmann-json3-dev
+  libcli11-dev libspdlog-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "pegaso: installing ${missing[*]}"
+  sudo=""; [ "$(id -u)" -eq 0 ] || sudo=sudo
+  $sudo apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+build=${PEGASO_BUILD:-build}
+sanitize=${PEGASO_SANITIZE:-OFF}
+type=Release; benchmarks=ON
+if [ "$sanitize" = ON ]; then type=RelWithDebInfo; benchmarks=OFF; fi
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=$type -DPEGASO_SANITIZE="$sanitize" \
+  -DPEGASO_WERROR="${PEGASO_WERROR:-OFF}" -DPEGASO_BENCHMARKS=$benchmarks >/dev/null
+cmake --build "$build" -j "$(nproc)"
+
+if [ "$mode" = run ]; then
+  out=out/express_pallet
+  "$build/bench/pegaso" run scenarios/express_pallet.yaml --out "$out"
+  echo "pegaso: output in $root/$out"
+else
+  ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
+fi

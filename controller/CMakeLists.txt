@@ -1,0 +1,1 @@
+pegaso_library(controller reasoning Eigen3::Eigen)

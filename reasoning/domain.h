@@ -1,0 +1,47 @@
+// The objects of one world and the numbering every state uses.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "reasoning/scenario.h"
+
+namespace pegaso {
+
+// A place id numbers every object a fluent can name:
+//   payloads 0..P-1, landmarks P..P+L-1, then l0, ground, lost.
+using PlaceId = int;
+
+class Domain {
+ public:
+  Domain() = default;
+  // Payload and landmark names, in scenario order; colours name sameColor.
+  Domain(std::vector<std::string> payloads, std::vector<std::string> landmarks,
+         std::vector<Rgb> colors = {});
+  static Domain fromScenario(const Scenario& s);
+
+  int numPayloads() const { return static_cast<int>(payloads_.size()); }
+  int numLandmarks() const { return static_cast<int>(landmarks_.size()); }
+  int numPlaces() const { return numPayloads() + numLandmarks() + 3; }
+
+  PlaceId landmark(int j) const { return numPayloads() + j; }
+  PlaceId l0() const { return numPayloads() + numLandmarks(); }
+  PlaceId ground() const { return l0() + 1; }
+  PlaceId lost() const { return l0() + 2; }
+
+  bool isPayload(PlaceId p) const { return p >= 0 && p < numPayloads(); }
+  bool isLandmark(PlaceId p) const { return p >= numPayloads() && p < l0(); }
+
+  const std::string& name(PlaceId p) const { return names_.at(p); }
+  // The id of a name (payload, landmark, l0, ground, lost), if any.
+  std::optional<PlaceId> find(const std::string& name) const;
+
+  bool sameColor(PlaceId x, PlaceId y) const;
+
+ private:
+  std::vector<std::string> payloads_, landmarks_, names_;
+  std::vector<Rgb> colors_;
+};
+
+}  // namespace pegaso

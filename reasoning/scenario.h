@@ -1,0 +1,130 @@
+// The scenario as plain data: what a scenario file says, fully resolved.
+// Loading it from YAML is bench/'s job; everything below bench/ reads this.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace pegaso {
+
+enum class Shape { kBox, kCylinder, kSphere, kEllipsoid };
+
+struct Rgb {
+  double r = 0, g = 0, b = 0;
+  bool operator==(const Rgb&) const = default;
+};
+
+struct PayloadSpec {
+  std::string name;
+  Shape shape = Shape::kBox;
+  // Half-sizes as in MuJoCo: box (x,y,z); cylinder (radius, half-height);
+  // sphere (radius); ellipsoid (x,y,z). Unused entries are 0.
+  std::array<double, 3> size{0, 0, 0};
+  Rgb color;
+  std::string color_name;  // as written, when a name was used ("red"); else empty
+  double mass = 0.2;
+  // Height of the body's centre above what it rests on (half its height).
+  double halfHeight() const;
+  // Half-extents of the footprint on the pallet plane.
+  std::array<double, 2> halfFootprint() const;
+};
+
+struct LandmarkSpec {
+  std::string name;
+  std::array<double, 2> at{0, 0};
+  std::array<double, 2> size{0.04, 0.04};  // half-extent
+};
+
+struct PalletSpec {
+  std::array<double, 2> at{0.5, 0.0};
+  std::array<double, 2> size{0.7, 0.6};  // full length (x), width (y)
+};
+
+// A tower: the landmark it stands on and its payloads, bottom first.
+using Tower = std::pair<std::string, std::vector<std::string>>;
+
+// Success probability of one action type, with optional per-object overrides
+// (the object is the action's first argument).
+struct SuccessSpec {
+  double p = 1.0;
+  std::map<std::string, double> per_object;
+};
+
+// The `model` block of domain.md: what the controller believes, or (as
+// `injection`) what the simulator injects.
+struct ModelSpec {
+  SuccessSpec goTo{0.95, {}};
+  SuccessSpec grasp{0.90, {}};
+  SuccessSpec moveTo{0.90, {}};
+  double fall_after_grasp = 0.6;
+  double shift_after_grasp = 0.1;
+  double fall_after_moveTo = 0.4;
+  double slip_after_moveTo = 0.2;
+  double slip_after_goTo = 0.3;
+  std::string preference = "map";  // map | paper
+};
+
+struct ControllerSpec {
+  double min_safety = 0.0;
+  int max_tasks = 20;
+  int max_depth = 12;
+  int max_traces = 10000;
+  std::string observe = "after_task";
+};
+
+struct NoiseSpec {
+  double rgb_sigma = 0;
+  double depth_sigma = 0;
+};
+
+struct VisionSpec {
+  std::vector<std::string> cameras{"top", "side"};
+  int width = 640;
+  int height = 480;
+  NoiseSpec noise;
+};
+
+struct SimSpec {
+  double timestep = 0.002;
+  std::array<double, 3> gravity{0, 0, -9.81};
+};
+
+struct Scenario {
+  std::string file;  // the file it was loaded from
+  std::string name;
+  std::string description;
+  uint64_t seed = 1;
+
+  PalletSpec pallet;
+  std::vector<LandmarkSpec> landmarks;
+  std::vector<PayloadSpec> payloads;
+
+  std::vector<Tower> initial_towers;       // in landmark order
+  std::vector<std::string> initial_ground;  // payloads off every landmark
+
+  std::vector<Tower> goal_towers;  // empty when the goal is a formula
+  std::string goal_formula;        // empty when the goal is towers
+
+  std::string tasks = "tasks/express_pallet.golog";  // as written
+  std::string tasks_path;                            // resolved against the file
+
+  ModelSpec model;
+  std::optional<ModelSpec> injection;  // nullopt: inject the model
+  const ModelSpec& injected() const { return injection ? *injection : model; }
+
+  ControllerSpec controller;
+  VisionSpec vision;
+  SimSpec sim;
+
+  const PayloadSpec* payload(const std::string& n) const;
+  const LandmarkSpec* landmark(const std::string& n) const;
+};
+
+const char* shapeName(Shape s);
+
+}  // namespace pegaso

@@ -1,0 +1,1 @@
+pegaso_library(sim reasoning mujoco::mujoco PkgConfig::OSMESA Eigen3::Eigen)

@@ -1,0 +1,18 @@
+include(GoogleTest)
+# One GoogleTest executable per module: tests/<module>/*_test.cpp -> <module>_test.
+function(pegaso_module_test module)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+  if(NOT srcs)
+    return()
+  endif()
+  add_executable(${module}_test ${srcs})
+  target_link_libraries(${module}_test PRIVATE ${ARGN} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${module}_test PRIVATE PEGASO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${module}_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endfunction()
+
+pegaso_module_test(reasoning reasoning)
+pegaso_module_test(sim sim bench)
+pegaso_module_test(vision vision sim bench)
+pegaso_module_test(controller controller bench)
+pegaso_module_test(bench bench)

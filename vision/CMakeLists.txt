@@ -1,0 +1,1 @@
+pegaso_library(vision reasoning ${OpenCV_LIBS})
