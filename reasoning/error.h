@@ -24,13 +24,7 @@ class InputError : public std::runtime_error {
   int column() const { return column_; }
 
  private:
-  static std::string format(const std::string& m, const std::string& f, int line, int col) {
-    if (f.empty()) return m;
-    std::string s = f;
-    if (line > 0) s += ":" + std::to_string(line);
-    if (line > 0 && col > 0) s += ":" + std::to_string(col);
-    return s + ": " + m;
-  }
+  static std::string format(const std::string& m, const std::string& f, int line, int col);
   std::string message_;
   std::string file_;
   int line_;
