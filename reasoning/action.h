@@ -16,6 +16,9 @@ struct Action {
   ActionType type = ActionType::kGoTo;
   PlaceId x = 0;   // goTo: the place; grasp, moveTo: the payload
   PlaceId y = -1;  // moveTo: the destination; else -1
+  static Action goTo(PlaceId y) { return {ActionType::kGoTo, y, -1}; }
+  static Action grasp(PlaceId x) { return {ActionType::kGrasp, x, -1}; }
+  static Action moveTo(PlaceId x, PlaceId y) { return {ActionType::kMoveTo, x, y}; }
   bool operator==(const Action&) const = default;
   auto operator<=>(const Action&) const = default;
 };
@@ -35,5 +38,7 @@ Plan parsePlan(const Domain& d, std::string_view text);
 bool poss(const Domain& d, const State& s, const Action& a);
 // The successor state when a succeeds (a must be possible).
 State progress(const Domain& d, const State& s, const Action& a);
+// The same, in place: s becomes the successor state.
+void progressInPlace(const Domain& d, State& s, const Action& a);
 
 }  // namespace pegaso
