@@ -32,17 +32,20 @@ struct PayloadSpec {
   double halfHeight() const;
   // Half-extents of the footprint on the pallet plane.
   std::array<double, 2> halfFootprint() const;
+  bool operator==(const PayloadSpec&) const = default;
 };
 
 struct LandmarkSpec {
   std::string name;
   std::array<double, 2> at{0, 0};
   std::array<double, 2> size{0.04, 0.04};  // half-extent
+  bool operator==(const LandmarkSpec&) const = default;
 };
 
 struct PalletSpec {
   std::array<double, 2> at{0.5, 0.0};
   std::array<double, 2> size{0.7, 0.6};  // full length (x), width (y)
+  bool operator==(const PalletSpec&) const = default;
 };
 
 // A tower: the landmark it stands on and its payloads, bottom first.
@@ -53,6 +56,7 @@ using Tower = std::pair<std::string, std::vector<std::string>>;
 struct SuccessSpec {
   double p = 1.0;
   std::map<std::string, double> per_object;
+  bool operator==(const SuccessSpec&) const = default;
 };
 
 // The `model` block of domain.md: what the controller believes, or (as
@@ -67,6 +71,7 @@ struct ModelSpec {
   double slip_after_moveTo = 0.2;
   double slip_after_goTo = 0.3;
   std::string preference = "map";  // map | paper
+  bool operator==(const ModelSpec&) const = default;
 };
 
 struct ControllerSpec {
@@ -75,11 +80,13 @@ struct ControllerSpec {
   int max_depth = 12;
   int max_traces = 10000;
   std::string observe = "after_task";
+  bool operator==(const ControllerSpec&) const = default;
 };
 
 struct NoiseSpec {
   double rgb_sigma = 0;
   double depth_sigma = 0;
+  bool operator==(const NoiseSpec&) const = default;
 };
 
 struct VisionSpec {
@@ -87,11 +94,13 @@ struct VisionSpec {
   int width = 640;
   int height = 480;
   NoiseSpec noise;
+  bool operator==(const VisionSpec&) const = default;
 };
 
 struct SimSpec {
   double timestep = 0.002;
   std::array<double, 3> gravity{0, 0, -9.81};
+  bool operator==(const SimSpec&) const = default;
 };
 
 struct Scenario {
@@ -104,7 +113,7 @@ struct Scenario {
   std::vector<LandmarkSpec> landmarks;
   std::vector<PayloadSpec> payloads;
 
-  std::vector<Tower> initial_towers;       // in landmark order
+  std::vector<Tower> initial_towers;        // in landmark order
   std::vector<std::string> initial_ground;  // payloads off every landmark
 
   std::vector<Tower> goal_towers;  // empty when the goal is a formula
@@ -123,6 +132,7 @@ struct Scenario {
 
   const PayloadSpec* payload(const std::string& n) const;
   const LandmarkSpec* landmark(const std::string& n) const;
+  bool operator==(const Scenario&) const = default;
 };
 
 const char* shapeName(Shape s);

@@ -1,0 +1,27 @@
+// Scenario files (spec/scenario.md): YAML in, a validated Scenario out, and
+// the resolved Scenario back to YAML.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "reasoning/scenario.h"
+
+namespace pegaso {
+
+// Loads and validates; throws InputError("message", file, line) naming the offending line.
+Scenario loadScenario(const std::filesystem::path& file);
+
+// Loads and validates `yaml` as if it were the content of `file` (which
+// names the errors and anchors the relative `tasks` path; it is not read).
+Scenario loadScenarioText(const std::string& yaml, const std::filesystem::path& file);
+
+// The resolved scenario (every default filled in) as YAML that loads to the same Scenario.
+std::string dumpScenarioYaml(const Scenario& s);
+
+// The one place where a scenario's task library is checked (spec/scenario.md,
+// "Validation"): it must exist and be a file. `line` is the line of the
+// scenario that names it, for the message.
+void validateTaskFile(const Scenario& s, int line);
+
+}  // namespace pegaso
