@@ -16,3 +16,8 @@ pegaso_module_test(sim sim bench)
 pegaso_module_test(vision vision sim bench)
 pegaso_module_test(controller controller bench)
 pegaso_module_test(bench bench)
+# The CLI tests of bench/ run the built pegaso.
+if(TARGET bench_test)
+  target_compile_definitions(bench_test PRIVATE PEGASO_BIN="$<TARGET_FILE:pegaso>")
+  add_dependencies(bench_test pegaso)
+endif()

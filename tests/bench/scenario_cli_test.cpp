@@ -1,0 +1,140 @@
+// `pegaso check` as a user runs it: every bad file under tests/data/ exits 2
+// with one message naming its file and line and nothing on stdout; the
+// shipped scenarios pass, and their resolved form loads to the same scenario.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "bench/scenario_yaml.h"
+#include "reasoning/error.h"
+
+namespace pegaso {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string readAll(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string shellQuote(const std::string& s) { return "'" + s + "'"; }
+
+// Runs the built `pegaso` with `args`, capturing stdout, stderr and the exit code.
+Result pegaso(const std::string& args) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  fs::path dir = fs::path(::testing::TempDir()) /
+                 ("pegaso_cli_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::string cmd = shellQuote(PEGASO_BIN) + " " + args + " >" +
+                    shellQuote((dir / "out").string()) + " 2>" + shellQuote((dir / "err").string());
+  int status = std::system(cmd.c_str());
+  Result r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = readAll(dir / "out");
+  r.err = readAll(dir / "err");
+  fs::remove_all(dir);
+  return r;
+}
+
+std::vector<fs::path> badFiles() {
+  std::vector<fs::path> files;
+  for (auto& e : fs::directory_iterator(fs::path(PEGASO_SOURCE_DIR) / "tests" / "data"))
+    if (e.path().extension() == ".yaml") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+TEST(CheckCommand, EveryBadFileExitsTwoWithFileAndLine) {
+  auto files = badFiles();
+  ASSERT_GE(files.size(), 40u);
+  for (const auto& f : files) {
+    SCOPED_TRACE(f.string());
+    std::string expected;
+    try {
+      loadScenario(f);
+      ADD_FAILURE() << "accepted by the loader";
+      continue;
+    } catch (const InputError& e) {
+      expected = std::string("pegaso: ") + e.what() + "\n";
+      EXPECT_GT(e.line(), 0);
+    }
+    Result r = pegaso("check " + shellQuote(f.string()));
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(r.out, "");
+    EXPECT_EQ(r.err, expected);
+    // One line: "pegaso: FILE:LINE: message".
+    std::string prefix = "pegaso: " + f.string() + ":";
+    ASSERT_EQ(r.err.rfind(prefix, 0), 0u) << r.err;
+    EXPECT_TRUE(std::regex_match(r.err.substr(prefix.size()), std::regex("[1-9][0-9]*: [^\n]+\n")))
+        << r.err;
+  }
+}
+
+TEST(CheckCommand, ResolvedOfABadFilePrintsNothing) {
+  auto f = fs::path(PEGASO_SOURCE_DIR) / "tests" / "data" / "goal_cycle.yaml";
+  Result r = pegaso("check --resolved " + shellQuote(f.string()));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, "");
+  EXPECT_THAT(r.err, HasSubstr("goal_cycle.yaml:21: goal has a cycle"));
+}
+
+TEST(CheckCommand, MissingScenarioExitsTwo) {
+  Result r = pegaso("check /nonexistent/scenario.yaml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, "");
+  EXPECT_THAT(r.err, HasSubstr("pegaso: /nonexistent/scenario.yaml: cannot read"));
+}
+
+TEST(CheckCommand, ResolvedAndJsonTogetherIsAUsageError) {
+  Result r = pegaso("check --resolved --json " + std::string(PEGASO_SOURCE_DIR) +
+                    "/scenarios/single.yaml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, "");
+}
+
+TEST(CheckCommand, ShippedScenariosPass) {
+  for (const char* name : {"express_pallet", "single", "large"}) {
+    SCOPED_TRACE(name);
+    std::string file = std::string(PEGASO_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
+    Scenario s = loadScenario(file);
+
+    Result text = pegaso("check " + shellQuote(file));
+    EXPECT_EQ(text.code, 0);
+    EXPECT_EQ(text.err, "");
+    EXPECT_THAT(text.out, HasSubstr(s.name + ": "));
+    EXPECT_THAT(text.out, HasSubstr("\nOK\n"));
+
+    Result json = pegaso("check --json " + shellQuote(file));
+    EXPECT_EQ(json.code, 0);
+    auto j = nlohmann::json::parse(json.out);
+    EXPECT_EQ(j["ok"], true);
+    EXPECT_EQ(j["name"], s.name);
+    EXPECT_EQ(j["payloads"], s.payloads.size());
+    EXPECT_EQ(j["landmarks"], s.landmarks.size());
+
+    Result resolved = pegaso("check --resolved " + shellQuote(file));
+    EXPECT_EQ(resolved.code, 0);
+    EXPECT_EQ(resolved.out, dumpScenarioYaml(s));
+    EXPECT_EQ(loadScenarioText(resolved.out, file), s);
+  }
+}
+
+}  // namespace
+}  // namespace pegaso

@@ -1,0 +1,1 @@
+# Bad scenario: an empty file.

@@ -1,0 +1,4 @@
+# Bad scenario: a list instead of a scenario mapping.
+- world
+- initial
+- goal
