@@ -1,5 +1,6 @@
 #include "reasoning/action.h"
 
+#include "reasoning/effects.h"
 #include "reasoning/error.h"
 #include "reasoning/term.h"
 
@@ -95,22 +96,7 @@ bool poss(const Domain& d, const State& s, const Action& a) {
   return false;
 }
 
-void progressInPlace(const Domain&, State& s, const Action& a) {
-  switch (a.type) {
-    case ActionType::kGoTo:
-      s.setEE(a.x);
-      return;
-    case ActionType::kGrasp:
-      s.setOn(a.x, State::kHeld);
-      s.setHolding(a.x);
-      return;
-    case ActionType::kMoveTo:
-      s.setOn(a.x, a.y);
-      s.setHolding(State::kNone);
-      s.setEE(a.x);
-      return;
-  }
-}
+void progressInPlace(const Domain& d, State& s, const Action& a) { progressEffect(d, s, a); }
 
 State progress(const Domain& d, const State& s, const Action& a) {
   State next = s;

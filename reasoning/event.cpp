@@ -1,30 +1,12 @@
 #include "reasoning/event.h"
 
+#include "reasoning/effects.h"
 #include "reasoning/error.h"
 #include "reasoning/term.h"
 
 namespace pegaso {
 
-void applyExogenous(const Domain& d, State& s, const Exogenous& e) {
-  auto displace = [&](PlaceId to) {
-    s.setOn(e.x, to);
-    if (s.holding() == e.x) s.setHolding(State::kNone);
-    if (s.ee() == e.x) s.setEE(d.lost());
-  };
-  switch (e.type) {
-    case ExogenousType::kNone:
-      return;
-    case ExogenousType::kSlip:
-      s.setEE(d.lost());
-      return;
-    case ExogenousType::kFall:
-      displace(d.ground());
-      return;
-    case ExogenousType::kShift:
-      displace(e.y);
-      return;
-  }
-}
+void applyExogenous(const Domain& d, State& s, const Exogenous& e) { exogenousEffect(d, s, e); }
 
 std::string toString(const Domain& d, const Exogenous& e) {
   switch (e.type) {

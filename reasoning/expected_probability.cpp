@@ -8,44 +8,55 @@ namespace pegaso {
 
 namespace {
 
-// The last layer of the forward pass with, per distinct state, the mass of
-// the leaves reaching it, how many they are, and the largest of them.
-struct Forward {
-  StateLayer layer;
-  std::vector<double> mass, count, best;
+// Per distinct state: the mass of the histories reaching it, how many they
+// are, and the largest of them.
+struct Mass {
+  double p = 0, count = 0, best = 0;
 };
 
-Forward forward(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan) {
-  Forward f;
-  f.layer = initialLayer(b, [&](int w, int node) {
-    if (node == static_cast<int>(f.mass.size())) {
-      f.mass.push_back(0);
-      f.count.push_back(0);
-      f.best.push_back(0);
-    }
-    double p = b.worlds[w].second;
-    f.mass[node] += p;
-    f.count[node] += 1;
-    f.best[node] = std::max(f.best[node], p);
+// The forward pass: every layer but the last is merged over distinct
+// states; the branches of the last action are handed to
+// onLeaf(mass of the leaf, its count, its best, its state) without merging,
+// since only sums over them are asked. A leaf here is a merged history
+// class; summing them is exact.
+template <class F>
+void forward(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
+             F&& onLeaf) {
+  if (b.worlds.empty()) return;
+  StateLayer layer, next;
+  std::vector<Mass> mass, next_mass;
+  initialLayer(b, &layer, [&](int w, int node) {
+    if (node == static_cast<int>(mass.size())) mass.emplace_back();
+    const double p = b.worlds[w].second;
+    mass[node].p += p;
+    mass[node].count += 1;
+    mass[node].best = std::max(mass[node].best, p);
   });
-  for (const Action& a : plan) {
-    std::vector<double> mass, count, best;
-    StateLayer next = expandLayer(d, m, f.layer, a, [&](int from, int, const Outcome& o, int to) {
-      if (to == static_cast<int>(mass.size())) {
-        mass.push_back(0);
-        count.push_back(0);
-        best.push_back(0);
-      }
-      mass[to] += f.mass[from] * o.p;
-      count[to] += f.count[from];
-      best[to] = std::max(best[to], f.best[from] * o.p);
-    });
-    f.layer = std::move(next);
-    f.mass = std::move(mass);
-    f.count = std::move(count);
-    f.best = std::move(best);
+  if (plan.empty()) {
+    State s = layer.shape();
+    for (int i = 0; i < layer.size(); ++i) {
+      layer.load(i, &s);
+      onLeaf(mass[i], s);
+    }
+    return;
   }
-  return f;
+  for (size_t t = 0; t + 1 < plan.size(); ++t) {
+    next_mass.clear();
+    expandLayer(d, m, layer, plan[t], &next, [&](int from, int, const Outcome& o, int to) {
+      if (to == static_cast<int>(next_mass.size())) next_mass.emplace_back();
+      const Mass& f = mass[from];
+      Mass& x = next_mass[to];
+      x.p += f.p * o.p;
+      x.count += f.count;
+      x.best = std::max(x.best, f.best * o.p);
+    });
+    std::swap(layer, next);
+    std::swap(mass, next_mass);
+  }
+  forEachBranch(d, m, layer, plan.back(), [&](int from, int, const Outcome& o, const State& s) {
+    const Mass& f = mass[from];
+    onLeaf(Mass{f.p * o.p, f.count, f.best * o.p}, s);
+  });
 }
 
 }  // namespace
@@ -53,30 +64,40 @@ Forward forward(const Domain& d, const FailureModel& m, const Belief& b, const P
 PlanEvaluation evaluatePlan(const Domain& d, const FailureModel& m, const Belief& b,
                             const Plan& plan, const std::function<bool(const State&)>& goal,
                             const std::function<double(const State&)>& value) {
-  Forward f = forward(d, m, b, plan);
   PlanEvaluation e;
-  for (int i = 0; i < f.layer.size(); ++i) {
-    const State& s = f.layer.state(i);
-    if (goal && goal(s)) e.ep += f.mass[i];
-    if (value) e.expected_value += f.mass[i] * value(s);
-    e.leaves += f.count[i];
-  }
+  forward(d, m, b, plan, [&](const Mass& x, const State& s) {
+    if (goal && goal(s)) e.ep += x.p;
+    if (value) e.expected_value += x.p * value(s);
+    e.leaves += x.count;
+  });
   return e;
 }
 
 std::vector<std::pair<State, double>> finalStates(const Domain& d, const FailureModel& m,
                                                   const Belief& b, const Plan& plan) {
-  Forward f = forward(d, m, b, plan);
   std::vector<std::pair<State, double>> out;
-  for (int i = 0; i < f.layer.size(); ++i) out.emplace_back(f.layer.state(i), f.mass[i]);
+  if (b.worlds.empty()) return out;
+  StateLayer last(b.worlds[0].first);
+  forward(d, m, b, plan, [&](const Mass& x, const State& s) {
+    int i = last.intern(s);
+    if (i == static_cast<int>(out.size())) out.emplace_back(s, 0);
+    out[i].second += x.p;
+  });
   return out;
 }
 
 double optimalHistoryAccuracy(const Domain& d, const FailureModel& m, const Belief& b,
                               const Plan& plan) {
-  Forward f = forward(d, m, b, plan);
+  std::vector<double> best;
+  if (b.worlds.empty()) return 0;
+  StateLayer last(b.worlds[0].first);
+  forward(d, m, b, plan, [&](const Mass& x, const State& s) {
+    int i = last.intern(s);
+    if (i == static_cast<int>(best.size())) best.push_back(0);
+    best[i] = std::max(best[i], x.best);
+  });
   double sum = 0;
-  for (double p : f.best) sum += p;
+  for (double p : best) sum += p;
   return sum;
 }
 

@@ -92,6 +92,69 @@ bool consistent(const Domain& d, const State& s, const Percepts& ps) {
   return true;
 }
 
+PerceptMatcher::PerceptMatcher(const Domain& d, const Percepts& ps) {
+  const Mask all{~uint64_t{0}, ~uint64_t{0}};
+  support_.assign(d.numPayloads(), all);
+  holding_ = ee_ = all;
+  for (auto& p : ps) {
+    if (!p.known()) continue;
+    const bool yes = p.value == PerceptValue::kTrue;
+    switch (p.kind) {
+      case PerceptKind::kIsOn: {
+        Mask only{};
+        add(only, p.y + 1);
+        if (yes) {
+          support_[p.x][0] &= only[0];
+          support_[p.x][1] &= only[1];
+        } else {
+          remove(support_[p.x], p.y + 1);
+        }
+        break;
+      }
+      case PerceptKind::kIsHolding: {
+        Mask only{};
+        add(only, p.x + 1);
+        if (yes) {
+          holding_[0] &= only[0];
+          holding_[1] &= only[1];
+        } else {
+          remove(holding_, p.x + 1);
+        }
+        break;
+      }
+      case PerceptKind::kIsEEAt: {
+        Mask only{};
+        add(only, p.y);
+        if (yes) {
+          ee_[0] &= only[0];
+          ee_[1] &= only[1];
+        } else {
+          remove(ee_, p.y);
+        }
+        break;
+      }
+      case PerceptKind::kIsClear:
+        if (p.y == d.ground())
+          never_ = never_ || !yes;  // ground is always clear
+        else
+          add(yes ? clear_ : occupied_, p.y);
+        break;
+    }
+  }
+}
+
+bool PerceptMatcher::matches(const State& s) const {
+  if (never_ || !has(holding_, s.holding() + 1) || !has(ee_, s.ee())) return false;
+  Mask occupied{};
+  for (int x = 0; x < s.numPayloads(); ++x) {
+    const int y = s.support(x);
+    if (!has(support_[x], y + 1)) return false;
+    if (y >= 0) add(occupied, y);
+  }
+  return (clear_[0] & occupied[0]) == 0 && (clear_[1] & occupied[1]) == 0 &&
+         (occupied_[0] & ~occupied[0]) == 0 && (occupied_[1] & ~occupied[1]) == 0;
+}
+
 Percepts mistaken(const Domain& d, const State& s, const Percepts& ps) {
   Percepts out;
   for (auto& p : ps)

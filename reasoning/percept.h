@@ -3,6 +3,8 @@
 // Percept(isClear(y), pr), pr in {0, 1} or unknown, with a confidence.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -48,6 +50,26 @@ Percept parsePercept(const Domain& d, std::string_view atom, PerceptValue value,
 bool atomHolds(const Domain& d, const State& s, const Percept& p);
 // Whether every known percept agrees with s: the 0/1 likelihood of domain.md.
 bool consistent(const Domain& d, const State& s, const Percepts& ps);
+// The known percepts compiled into bit masks, to test many states fast;
+// matches(s) == consistent(d, s, percepts).
+class PerceptMatcher {
+ public:
+  PerceptMatcher(const Domain& d, const Percepts& ps);
+  bool matches(const State& s) const;
+  // Whether the percepts allow payload x on support y (kHeld: held).
+  bool allowsSupport(int x, PlaceId y) const { return has(support_[x], y + 1); }
+
+ private:
+  using Mask = std::array<uint64_t, 2>;  // a set of values 0..127
+  static void add(Mask& m, int v) { m[v >> 6] |= uint64_t{1} << (v & 63); }
+  static void remove(Mask& m, int v) { m[v >> 6] &= ~(uint64_t{1} << (v & 63)); }
+  static bool has(const Mask& m, int v) { return (m[v >> 6] >> (v & 63)) & 1; }
+  bool never_ = false;         // a percept no state satisfies
+  std::vector<Mask> support_;  // per payload: the allowed support + 1 (0: held)
+  Mask holding_, ee_;          // allowed holding() + 1, allowed ee()
+  Mask clear_{}, occupied_{};  // places that must be clear, must hold a payload
+};
+
 // The known percepts that contradict s: Mistaken(p) against a believed state.
 Percepts mistaken(const Domain& d, const State& s, const Percepts& ps);
 

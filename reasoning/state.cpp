@@ -1,13 +1,15 @@
 #include "reasoning/state.h"
 
 #include <algorithm>
+#include <cstring>
 
 #include "reasoning/error.h"
 
 namespace pegaso {
 
 State::State(const Domain& d)
-    : on_(d.numPayloads(), static_cast<int8_t>(d.ground())), holding_(kNone),
+    : on_(d.numPayloads(), static_cast<int8_t>(d.ground())),
+      holding_(kNone),
       ee_(static_cast<int8_t>(d.l0())) {
   if (d.numPlaces() > 127) throw std::logic_error("State: at most 124 objects");
 }
@@ -49,6 +51,13 @@ State State::fromTowers(const Domain& d, const Towers& t) {
       if (s.on_[x] == s.on_[y] && s.on_[x] != d.ground() && s.on_[x] != kHeld)
         throw InputError("state: '" + d.name(x) + "' and '" + d.name(y) + "' on one support");
   return s;
+}
+
+State State::initial(const Domain& d, const Scenario& s) {
+  Towers t;
+  t.towers = s.initial_towers;
+  t.ground = s.initial_ground;
+  return fromTowers(d, t);
 }
 
 Towers State::toTowers(const Domain& d) const {
@@ -98,6 +107,18 @@ PlaceId State::bottom(const Domain& d, int x) const {
   PlaceId p = x;
   for (int guard = 0; d.isPayload(p) && guard <= numPayloads(); ++guard) p = on_[p];
   return p;
+}
+
+void State::pack(int8_t* out) const {
+  std::memcpy(out, on_.data(), on_.size());
+  out[on_.size()] = holding_;
+  out[on_.size() + 1] = ee_;
+}
+
+void State::unpack(const int8_t* in) {
+  std::memcpy(on_.data(), in, on_.size());
+  holding_ = in[on_.size()];
+  ee_ = in[on_.size() + 1];
 }
 
 size_t State::hash() const {

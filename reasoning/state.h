@@ -31,6 +31,9 @@ class State {
   // Throws InputError when the towers name unknown objects, a payload twice
   // or not at all, or a support that is not a landmark.
   static State fromTowers(const Domain& d, const Towers& t);
+  // The initial state of a scenario: its towers and ground payloads, the arm
+  // at l0 holding nothing. Throws InputError as fromTowers does.
+  static State initial(const Domain& d, const Scenario& s);
   Towers toTowers(const Domain& d) const;
   // {"towers": {...}, "ground": [...], "holding": null, "ee": "l0"}
   std::string toString(const Domain& d) const;
@@ -43,7 +46,7 @@ class State {
 
   // Derived fluents.
   bool clear(PlaceId y) const;  // y a payload or landmark (ground is always clear: callers)
-  PlaceId bottom(const Domain& d, int x) const;      // landmark or ground under x; kHeld if held
+  PlaceId bottom(const Domain& d, int x) const;  // landmark or ground under x; kHeld if held
   bool onPallet(const Domain& d, int x) const { return d.isLandmark(bottom(d, x)); }
   bool badPosition(const Domain& d, int x) const { return on_[x] == d.ground(); }
 
@@ -52,6 +55,12 @@ class State {
   void setEE(PlaceId y) { ee_ = static_cast<int8_t>(y); }
 
   int numPayloads() const { return static_cast<int>(on_.size()); }
+  // The packed form for tables of states: each payload's support, then
+  // holding and ee (packedSize() bytes). unpack needs a state of the same
+  // domain and does not allocate.
+  int packedSize() const { return numPayloads() + 2; }
+  void pack(int8_t* out) const;
+  void unpack(const int8_t* in);
   bool operator==(const State&) const = default;
   auto operator<=>(const State&) const = default;
   size_t hash() const;

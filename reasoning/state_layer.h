@@ -4,58 +4,128 @@
 // and diagnosis run on these.
 #pragma once
 
-#include <unordered_map>
+#include <algorithm>
+#include <cstdint>
 #include <vector>
 
 #include "reasoning/belief.h"
+#include "reasoning/effects.h"
 #include "reasoning/failure_model.h"
 
 namespace pegaso {
 
+// The distinct states of one layer, packed in 64-bit words in one buffer
+// and found by an open-addressing hash table; numbered in order of arrival.
 class StateLayer {
  public:
-  // The index of s in this layer, adding a copy when it is new.
-  int intern(const State& s) {
-    auto [it, added] = index_.try_emplace(s, static_cast<int>(states_.size()));
-    if (added) states_.push_back(&it->first);
-    return it->second;
+  StateLayer() = default;
+  // An empty layer for states shaped like `shape` (same domain).
+  explicit StateLayer(const State& shape) { reset(shape); }
+
+  // The index of s in this layer, adding it when it is new.
+  int intern(const State& s);
+  // The same for a state already packed in width() words (State::pack,
+  // padding bytes 0).
+  int internPacked(const uint64_t* key);
+  int width() const { return width_; }
+  const uint64_t* words(int i) const { return &words_[static_cast<size_t>(i) * width_]; }
+  int size() const { return size_; }
+  // Writes state i into *s, a state of the same domain (no allocation).
+  void load(int i, State* s) const {
+    s->unpack(reinterpret_cast<const int8_t*>(&words_[static_cast<size_t>(i) * width_]));
   }
-  const State& state(int i) const { return *states_[i]; }
-  int size() const { return static_cast<int>(states_.size()); }
+  State state(int i) const;
+  const State& shape() const { return shape_; }
+  // Empties the layer for states shaped like `shape`, keeping its memory.
+  void reset(const State& shape);
+  // Makes room for n states without growing.
+  void reserve(int n);
 
  private:
-  std::unordered_map<State, int, StateHash> index_;
-  std::vector<const State*> states_;  // keys of index_, stable
+  void rehash(size_t slots);
+  State shape_;
+  int width_ = 0;  // words per state
+  int size_ = 0;
+  std::vector<uint64_t> words_;  // size_ states, width_ words each
+  // Per slot: the high 32 bits of the hash and 1 + the state's index; 0 when empty.
+  std::vector<uint64_t> table_;
+  std::vector<uint64_t> key_;  // the packed state being looked up
 };
 
-// Layer 0: the worlds of the belief with P(W) > 0. Calls
-// onWorld(world index, node index) for each.
+// A state packed as State::pack lays it out, with the accessors of the
+// effects (effects.h), so that a successor is computed on its packed form.
+struct PackedState {
+  int8_t* bytes;
+  int payloads;
+  PlaceId support(int x) const { return bytes[x]; }
+  int holding() const { return bytes[payloads]; }
+  PlaceId ee() const { return bytes[payloads + 1]; }
+  void setOn(int x, PlaceId y) { bytes[x] = static_cast<int8_t>(y); }
+  void setHolding(int x) { bytes[payloads] = static_cast<int8_t>(x); }
+  void setEE(PlaceId y) { bytes[payloads + 1] = static_cast<int8_t>(y); }
+};
+
+// Layer 0: the worlds of the belief with P(W) > 0 (the belief must have a
+// world). Calls onWorld(world index, node index) for each.
 template <class F>
-StateLayer initialLayer(const Belief& b, F&& onWorld) {
-  StateLayer layer;
+void initialLayer(const Belief& b, StateLayer* layer, F&& onWorld) {
+  layer->reset(b.worlds.at(0).first);
   for (int w = 0; w < static_cast<int>(b.worlds.size()); ++w)
-    if (b.worlds[w].second > 0) onWorld(w, layer.intern(b.worlds[w].first));
-  return layer;
+    if (b.worlds[w].second > 0) onWorld(w, layer->intern(b.worlds[w].first));
 }
 
-// The next layer after executing a from every state of `from`. Calls
-// onBranch(from node, outcome index, outcome, to node) for every branch with
-// P > 0, in node order and, within a node, in the tie order of its outcomes.
+// Every branch of executing a from every state of `from`, with P > 0, in
+// node order and, within a node, in the tie order of its outcomes:
+// onBranch(from node, outcome index, outcome, successor state).
 template <class F>
-StateLayer expandLayer(const Domain& d, const FailureModel& m, const StateLayer& from,
-                       const Action& a, F&& onBranch) {
-  StateLayer to;
+void forEachBranch(const Domain& d, const FailureModel& m, const StateLayer& from, const Action& a,
+                   F&& onBranch) {
+  if (from.size() == 0) return;
   std::vector<Outcome> outs;
-  State scratch;
+  State current = from.shape(), next = current;
   for (int i = 0; i < from.size(); ++i) {
-    m.outcomes(d, from.state(i), a, &outs);
+    from.load(i, &current);
+    m.outcomes(d, current, a, &outs);
     for (int j = 0; j < static_cast<int>(outs.size()); ++j) {
-      scratch = from.state(i);
-      applyOutcome(d, scratch, a, outs[j]);
-      onBranch(i, j, outs[j], to.intern(scratch));
+      // A failure with no exogenous action changes nothing.
+      if (!outs[j].success && outs[j].exogenous.type == ExogenousType::kNone) {
+        onBranch(i, j, outs[j], current);
+        continue;
+      }
+      next = current;
+      applyOutcome(d, next, a, outs[j]);
+      onBranch(i, j, outs[j], next);
     }
   }
-  return to;
+}
+
+// The next layer (*to, emptied first) after executing a from every state of
+// `from`: onBranch(from node, outcome index, outcome, to node) for every
+// branch, in the order of forEachBranch. Successors are computed on the
+// packed form, without building a State each.
+template <class F>
+void expandLayer(const Domain& d, const FailureModel& m, const StateLayer& from, const Action& a,
+                 StateLayer* to, F&& onBranch) {
+  to->reset(from.shape());
+  if (from.size() == 0) return;
+  to->reserve(from.size());
+  std::vector<Outcome> outs;
+  State current = from.shape();
+  const int width = from.width();
+  std::vector<uint64_t> key(width);
+  PackedState packed{reinterpret_cast<int8_t*>(key.data()), current.numPayloads()};
+  for (int i = 0; i < from.size(); ++i) {
+    from.load(i, &current);
+    m.outcomes(d, current, a, &outs);
+    const uint64_t* parent = from.words(i);
+    for (int j = 0; j < static_cast<int>(outs.size()); ++j) {
+      const Outcome& o = outs[j];
+      std::copy(parent, parent + width, key.begin());
+      if (o.success) progressEffect(d, packed, a);
+      exogenousEffect(d, packed, o.exogenous);
+      onBranch(i, j, o, to->internPacked(key.data()));
+    }
+  }
 }
 
 }  // namespace pegaso

@@ -2,6 +2,9 @@
 // (world, plan, observation) cases: EP within 1e-12, the same counts.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
+#include "reasoning/diagnosis.h"
 #include "reasoning/expected_probability.h"
 #include "tests/reasoning/leaf_oracle.h"
 #include "tests/reasoning/random_cases.h"
@@ -13,19 +16,17 @@ namespace rc = random_cases;
 
 TEST(Agreement, ExpectedProbabilityMatchesLeafEnumeration) {
   rc::Rng r(20240611);
-  int cases = 0;
-  for (int c = 0; c < 3000; ++c) {
-    Domain d = rc::domain(r);
-    FailureModel m = rc::model(d, r);
-    Belief b = rc::belief(d, r);
-    Plan plan = rc::plan(d, r, rc::uniform(r, 0, 6));
-    auto ls = oracle::leaves(d, m, b, plan);
+  int cases = 0, merged = 0;
+  size_t biggest = 0;
+  for (int c = 0; c < 5000; ++c) {
+    const rc::Case k = rc::randomCase(r);
+    const Domain& d = k.d;
+    const auto& ls = k.leaves;
     // A random goal: the state of a random leaf, else the ideal outcome.
-    State target = ls.empty() ? idealOutcome(d, b.worlds[0].first, plan)
-                              : ls[rc::uniform(r, 0, static_cast<int>(ls.size()) - 1)].state;
-    auto goal = idealGoal(d, target);
+    const State* leaf = k.randomLeafState(r);
+    auto goal = idealGoal(d, leaf ? *leaf : idealOutcome(d, k.b.worlds[0].first, k.plan));
     auto value = [](const State& s) { return static_cast<double>(s.ee() + s.holding()); };
-    PlanEvaluation e = evaluatePlan(d, m, b, plan, goal, value);
+    PlanEvaluation e = evaluatePlan(d, k.m, k.b, k.plan, goal, value);
     double total = 0, ev = 0;
     for (auto& l : ls) {
       total += l.p;
@@ -36,8 +37,98 @@ TEST(Agreement, ExpectedProbabilityMatchesLeafEnumeration) {
     ASSERT_NEAR(e.expected_value, ev, 1e-12 * (1 + std::abs(ev))) << "case " << c;
     ASSERT_EQ(e.leaves, static_cast<double>(ls.size())) << "case " << c;
     cases += ls.size() > 1;
+    // The distribution of final states, and the best leaf reaching each.
+    auto finals = finalStates(d, k.m, k.b, k.plan);
+    double accuracy = 0;
+    for (auto& [s, p] : finals) {
+      double mass = 0, best = 0;
+      for (auto& l : ls)
+        if (l.state == s) {
+          mass += l.p;
+          best = std::max(best, l.p);
+        }
+      ASSERT_NEAR(p, mass, 1e-12) << "case " << c;
+      accuracy += best;
+    }
+    ASSERT_NEAR(optimalHistoryAccuracy(d, k.m, k.b, k.plan), accuracy, 1e-12) << "case " << c;
+    merged += finals.size() < ls.size();
+    biggest = std::max(biggest, ls.size());
   }
-  EXPECT_GT(cases, 2000);  // most cases branch
+  // Most cases branch, many merge histories, some trees are large.
+  EXPECT_GT(cases, 3000);
+  EXPECT_GT(merged, 1500);
+  EXPECT_GT(biggest, 1000u);
+  std::printf("cases that branch %d, that merge %d, largest tree %zu leaves\n", cases, merged,
+              biggest);
+}
+
+// One (world, plan, observation) case: the DP's diagnosis against the
+// oracle's ranking of the consistent leaves.
+void checkDiagnosis(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
+                    const std::vector<oracle::Leaf>& ls, const Percepts& ps, Preference pref, int k,
+                    int c) {
+  const bool paper = pref == Preference::kPaper;
+  auto ranked = oracle::bestConsistent(d, paper, ls, ps, 1);
+  Diagnosis g = diagnose(d, m, b, plan, ps, pref, k);
+  ASSERT_EQ(g.consistent, !ranked.empty()) << "case " << c;
+  if (ranked.empty()) return;
+  const oracle::Leaf& w = ranked[0];
+  ASSERT_EQ(g.best.world, w.world) << "case " << c;
+  ASSERT_EQ(toString(d, g.best.event), toString(d, w.event)) << "case " << c;
+  ASSERT_EQ(g.best.probability, w.p) << "case " << c;  // the same products, in the same order
+  ASSERT_EQ(g.state, w.state) << "case " << c;
+  ASSERT_EQ(g.explained.state(d), w.state) << "case " << c;
+  double evidence = 0, same_state = 0;
+  for (auto& l : ls)
+    if (consistent(d, l.state, ps)) {
+      evidence += l.p;
+      if (l.state == w.state) same_state += l.p;
+    }
+  ASSERT_NEAR(g.evidence, evidence, 1e-12) << "case " << c;
+  ASSERT_NEAR(g.state_posterior, same_state / evidence, 1e-9) << "case " << c;
+  // Alternatives: the most probable other consistent leaves, in map order.
+  auto top = oracle::bestConsistent(d, false, ls, ps, static_cast<size_t>(k) + 1);
+  std::vector<const oracle::Leaf*> others;
+  for (auto& l : top)
+    if (!(l.world == w.world && l.event == w.event)) others.push_back(&l);
+  if (static_cast<int>(others.size()) > k) others.resize(k);
+  ASSERT_EQ(g.alternatives.size(), others.size()) << "case " << c;
+  for (size_t i = 0; i < others.size(); ++i) {
+    ASSERT_EQ(g.alternatives[i].world, others[i]->world) << "case " << c << " alt " << i;
+    ASSERT_EQ(toString(d, g.alternatives[i].event), toString(d, others[i]->event))
+        << "case " << c << " alt " << i;
+    ASSERT_EQ(g.alternatives[i].probability, others[i]->p) << "case " << c;
+  }
+}
+
+TEST(Agreement, DiagnosisMatchesLeafEnumeration) {
+  rc::Rng r(77);
+  int explained = 0, unexplained = 0, ties = 0;
+  for (int c = 0; c < 5000; ++c) {
+    const rc::Case cs = rc::randomCase(r);
+    const Domain& d = cs.d;
+    const auto& ls = cs.leaves;
+    // Mostly the percepts of a leaf's state, partly unknown; now and then
+    // those of an unrelated state.
+    const State* leaf = rc::uniform(r, 0, 9) ? cs.randomLeafState(r) : nullptr;
+    Percepts ps = rc::observation(d, leaf ? *leaf : rc::state(d, r), r);
+    // The compiled percepts agree with the plain check on every leaf.
+    PerceptMatcher matcher(d, ps);
+    for (auto& l : ls) ASSERT_EQ(matcher.matches(l.state), consistent(d, l.state, ps));
+    const int k = rc::uniform(r, 0, 3);
+    for (Preference pref : {Preference::kMap, Preference::kPaper}) {
+      checkDiagnosis(d, cs.m, cs.b, cs.plan, ls, ps, pref, k, c);
+      if (HasFatalFailure()) return;
+    }
+    auto top = oracle::bestConsistent(d, false, ls, ps, 2);
+    (top.empty() ? unexplained : explained)++;
+    ties += top.size() == 2 && oracle::sameProbability(top[0].p, top[1].p);
+  }
+  // The cases cover explained and unexplained observations, and ties.
+  EXPECT_GT(explained, 2000);
+  EXPECT_GT(unexplained, 50);
+  EXPECT_GT(ties, 100);
+  std::printf("explained %d, unexplained %d, tied at the top %d\n", explained, unexplained, ties);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "reasoning/belief.h"
 #include "reasoning/failure_model.h"
 #include "reasoning/percept.h"
+#include "tests/reasoning/leaf_oracle.h"
 
 namespace pegaso::random_cases {
 
@@ -142,6 +143,31 @@ inline Percepts observation(const Domain& d, const State& truth, Rng& r) {
       p.value = p.value == PerceptValue::kTrue ? PerceptValue::kFalse : PerceptValue::kTrue;
   }
   return ps;
+}
+
+// One random case: a world, a model, a belief, a plan of 0..8 actions and
+// the leaves of its event tree.
+struct Case {
+  Domain d;
+  FailureModel m;
+  Belief b;
+  Plan plan;
+  std::vector<oracle::Leaf> leaves;
+  // A random leaf's state, if any.
+  const State* randomLeafState(Rng& r) const {
+    if (leaves.empty()) return nullptr;
+    return &leaves[uniform(r, 0, static_cast<int>(leaves.size()) - 1)].state;
+  }
+};
+
+inline Case randomCase(Rng& r) {
+  Case c;
+  c.d = domain(r);
+  c.m = model(c.d, r);
+  c.b = belief(c.d, r);
+  c.plan = plan(c.d, r, uniform(r, 0, 8));
+  c.leaves = oracle::leaves(c.d, c.m, c.b, c.plan);
+  return c;
 }
 
 }  // namespace pegaso::random_cases

@@ -1,0 +1,157 @@
+// Expected probability and diagnosis against the plan length n = 4, 8, 16,
+// 32 on the 8-payload, 6-landmark scenario (scenarios/large.yaml), the
+// forward DP over distinct states against plain leaf enumeration (the test
+// oracle) where the latter finishes. Counters: leaves of the event tree and
+// distinct final states.
+#include <benchmark/benchmark.h>
+
+#include "reasoning/diagnosis.h"
+#include "reasoning/expected_probability.h"
+#include "tests/reasoning/leaf_oracle.h"
+
+namespace pegaso {
+namespace {
+
+// scenarios/large.yaml: l1: [p1, p2, p3], l2: [p4, p5, p6], l3: [p7, p8];
+// goal l4: [p1, p5, p3, p7], l5: [p2, p6, p4, p8].
+struct Large {
+  Domain d{{"p1", "p2", "p3", "p4", "p5", "p6", "p7", "p8"}, {"l1", "l2", "l3", "l4", "l5", "l6"}};
+  State s0 = State::fromTowers(
+      d, Towers{{{"l1", {"p1", "p2", "p3"}}, {"l2", {"p4", "p5", "p6"}}, {"l3", {"p7", "p8"}}},
+                {},
+                "",
+                "l0"});
+  FailureModel m = FailureModel::fromSpec(d, [] {
+    ModelSpec spec;
+    spec.grasp.per_object = {{"p7", 0.85}, {"p8", 0.85}};
+    return spec;
+  }());
+
+  // n/4 tasks goTo(x); grasp(x); moveTo(x, y); goTo(l0) towards the goal:
+  // park p3 on l6, found both towers, then build on them.
+  Plan plan(int n) const {
+    const char* moves[][2] = {{"p3", "l6"}, {"p2", "l5"}, {"p1", "l4"}, {"p6", "p2"},
+                              {"p5", "p1"}, {"p3", "p5"}, {"p4", "p6"}, {"p8", "p4"}};
+    std::string text;
+    for (int t = 0; t < n / 4; ++t) {
+      std::string x = moves[t][0], y = moves[t][1];
+      text += (t ? "; " : "") +
+              ("goTo(" + x + "); grasp(" + x + "); moveTo(" + x + "," + y + "); goTo(l0)");
+    }
+    return parsePlan(d, text);
+  }
+};
+
+const Large& large() {
+  static const Large l;
+  return l;
+}
+
+// What vision sees after the plan when a grasp failed and its payload fell
+// (the state of a likely non-ideal leaf): every percept known, or (partial)
+// only where the end effector is and what it holds.
+Percepts observed(const Large& w, const Plan& plan, bool partial) {
+  State s = w.s0;
+  for (size_t i = 0; i < plan.size(); ++i) {
+    const bool fail = i == (plan.size() == 4 ? 1u : 5u);
+    if (!poss(w.d, s, plan[i])) continue;  // a forced failure
+    if (!fail) progressInPlace(w.d, s, plan[i]);
+    if (fail) applyExogenous(w.d, s, Exogenous::fall(plan[i].x));
+  }
+  Percepts ps = perceptsOf(w.d, s);
+  if (partial)
+    for (auto& p : ps)
+      if (p.kind != PerceptKind::kIsEEAt && p.kind != PerceptKind::kIsHolding)
+        p.value = PerceptValue::kUnknown;
+  return ps;
+}
+
+void BM_EvaluatePlanDP(benchmark::State& st) {
+  const Large& w = large();
+  Plan plan = w.plan(static_cast<int>(st.range(0)));
+  Belief b = Belief::known(w.s0);
+  auto goal = idealGoal(w.d, idealOutcome(w.d, w.s0, plan));
+  PlanEvaluation e;
+  for (auto _ : st) {
+    e = evaluatePlan(w.d, w.m, b, plan, goal);
+    benchmark::DoNotOptimize(e);
+  }
+  st.counters["ep"] = e.ep;
+  st.counters["leaves"] = e.leaves;
+  st.counters["states"] = static_cast<double>(finalStates(w.d, w.m, b, plan).size());
+  st.SetComplexityN(st.range(0));
+}
+
+// Arguments: n, whether the observation is partial, k alternatives.
+void BM_DiagnoseDP(benchmark::State& st) {
+  const Large& w = large();
+  Plan plan = w.plan(static_cast<int>(st.range(0)));
+  Belief b = Belief::known(w.s0);
+  Percepts ps = observed(w, plan, st.range(1) != 0);
+  Diagnosis g;
+  for (auto _ : st) {
+    g = diagnose(w.d, w.m, b, plan, ps, Preference::kMap, static_cast<int>(st.range(2)));
+    benchmark::DoNotOptimize(g);
+  }
+  st.counters["consistent"] = g.consistent;
+  st.counters["probability"] = g.best.probability;
+  st.counters["posterior"] = g.best.posterior;
+  st.SetComplexityN(st.range(0));
+}
+
+// Leaf enumeration, where the tree is small enough to list.
+constexpr double kMaxLeaves = 2e6;
+
+bool tooLarge(benchmark::State& st, const Large& w, const Plan& plan) {
+  double leaves = evaluatePlan(w.d, w.m, Belief::known(w.s0), plan, {}).leaves;
+  st.counters["leaves"] = leaves;
+  if (leaves <= kMaxLeaves) return false;
+  st.SkipWithError("too many leaves to enumerate");
+  return true;
+}
+
+void BM_EvaluatePlanLeaves(benchmark::State& st) {
+  const Large& w = large();
+  Plan plan = w.plan(static_cast<int>(st.range(0)));
+  if (tooLarge(st, w, plan)) return;
+  auto goal = idealGoal(w.d, idealOutcome(w.d, w.s0, plan));
+  for (auto _ : st) {
+    auto ls = oracle::leaves(w.d, w.m, Belief::known(w.s0), plan);
+    benchmark::DoNotOptimize(oracle::expectedProbability(ls, goal));
+  }
+}
+
+void BM_DiagnoseLeaves(benchmark::State& st) {
+  const Large& w = large();
+  Plan plan = w.plan(static_cast<int>(st.range(0)));
+  if (tooLarge(st, w, plan)) return;
+  Percepts ps = observed(w, plan, false);
+  for (auto _ : st) {
+    auto ls = oracle::leaves(w.d, w.m, Belief::known(w.s0), plan);
+    benchmark::DoNotOptimize(oracle::bestConsistent(w.d, false, ls, ps, 4));
+  }
+}
+
+BENCHMARK(BM_EvaluatePlanDP)
+    ->RangeMultiplier(2)
+    ->Range(4, 32)
+    ->Complexity()
+    ->Unit(benchmark::kMicrosecond);
+// Every percept known, three alternatives (what `pegaso diagnose` shows).
+BENCHMARK(BM_DiagnoseDP)
+    ->Name("BM_DiagnoseDP_Full")
+    ->ArgsProduct({{4, 8, 16, 32}, {0}, {3}})
+    ->Complexity()
+    ->Unit(benchmark::kMicrosecond);
+// Only the end effector and the gripper seen: nothing prunes the tree.
+BENCHMARK(BM_DiagnoseDP)
+    ->Name("BM_DiagnoseDP_Partial")
+    ->ArgsProduct({{4, 8, 16, 32}, {1}, {0, 3}})
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EvaluatePlanLeaves)->RangeMultiplier(2)->Range(4, 32)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DiagnoseLeaves)->RangeMultiplier(2)->Range(4, 32)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace pegaso
+
+BENCHMARK_MAIN();

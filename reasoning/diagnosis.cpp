@@ -1,0 +1,312 @@
+#include "reasoning/diagnosis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "reasoning/error.h"
+#include "reasoning/state_layer.h"
+
+namespace pegaso {
+
+Preference parsePreference(const std::string& name) {
+  if (name == "map") return Preference::kMap;
+  if (name == "paper") return Preference::kPaper;
+  throw InputError("preference '" + name + "' is neither map nor paper");
+}
+
+const char* preferenceName(Preference p) { return p == Preference::kMap ? "map" : "paper"; }
+
+namespace {
+
+// A surviving history prefix of one depth: its cost (P, exogenous and
+// failed counts) and where it comes from. A depth keeps its prefixes in the
+// tie order, so an index there is a rank.
+struct Entry {
+  double p = 0;
+  int32_t parent = 0;  // index in the previous depth; the world at depth 0
+  int32_t node = 0;    // its state in the layer
+  int16_t exo = 0, fail = 0;
+  int16_t outcome = 0;  // the outcome index of this step
+};
+
+// One branch of the layer being expanded.
+struct Branch {
+  double p;
+  int32_t to;
+  int16_t outcome;
+  bool fail, exo;
+};
+
+// The branches of one layer: those of node i are offsets[i] .. offsets[i+1].
+struct Transitions {
+  std::vector<int> offsets;
+  std::vector<Branch> branches;
+};
+
+bool sameP(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(a, b); }
+
+// Whether a costs strictly less than b under the preference (equal costs
+// are decided by the tie order, elsewhere).
+bool better(Preference pref, const Entry& a, const Entry& b) {
+  const bool same_p = sameP(a.p, b.p);
+  if (pref == Preference::kMap && !same_p) return a.p > b.p;
+  if (a.exo != b.exo) return a.exo < b.exo;
+  if (a.fail != b.fail) return a.fail < b.fail;
+  return pref == Preference::kPaper && !same_p && a.p > b.p;
+}
+
+// The Viterbi table of one preference: per depth, up to `capacity` best
+// prefixes per distinct state, in the tie order. Extending the prefixes of
+// a depth in rank order, each by its outcomes in their tie order, makes the
+// candidates arrive in the tie order of the next depth (the tie order is
+// lexicographic, and the prefixes of one depth are distinct sequences), so
+// a candidate only displaces an earlier one when it costs strictly less.
+class Track {
+ public:
+  Track(Preference pref, int capacity) : pref_(pref), cap_(capacity) {}
+
+  // A depth of `nodes` useful states (numbered 0 .. nodes-1 in `slot_of`).
+  void begin(int nodes) {
+    slots_.resize(static_cast<size_t>(nodes) * cap_);
+    ids_.resize(slots_.size());
+    counts_.assign(nodes, 0);
+    candidates_ = 0;
+  }
+  // Offers a prefix ending in the useful state numbered c.
+  void offer(const Entry& e, int c) {
+    const size_t base = static_cast<size_t>(c) * cap_;
+    const int id = candidates_++;
+    int n = counts_[c], at = n;
+    while (at > 0 && better(pref_, e, slots_[base + at - 1])) --at;
+    if (at >= cap_) return;
+    for (int i = std::min(n, cap_ - 1); i > at; --i) {
+      slots_[base + i] = slots_[base + i - 1];
+      ids_[base + i] = ids_[base + i - 1];
+    }
+    slots_[base + at] = e;
+    ids_[base + at] = id;
+    counts_[c] = std::min(n + 1, cap_);
+  }
+  // Keeps the survivors as the new depth, in the order they arrived.
+  void end() {
+    where_.assign(candidates_, -1);
+    for (size_t node = 0; node < counts_.size(); ++node)
+      for (int i = 0; i < counts_[node]; ++i) where_[ids_[node * cap_ + i]] = node * cap_ + i;
+    depths_.emplace_back();
+    for (int32_t slot : where_)
+      if (slot >= 0) depths_.back().push_back(slots_[slot]);
+  }
+  // The next depth from the branches of each node of the last one, into
+  // the useful states only (slot_of: a useful state's number, else -1).
+  void step(const Transitions& t, const std::vector<int32_t>& slot_of, int useful) {
+    begin(useful);
+    const auto& prev = depths_.back();
+    for (int r = 0; r < static_cast<int>(prev.size()); ++r) {
+      const Entry& pe = prev[r];
+      for (int k = t.offsets[pe.node]; k < t.offsets[pe.node + 1]; ++k) {
+        const Branch& b = t.branches[k];
+        const int c = slot_of[b.to];
+        if (c < 0) continue;
+        offer({pe.p * b.p, r, b.to, static_cast<int16_t>(pe.exo + b.exo),
+               static_cast<int16_t>(pe.fail + b.fail), b.outcome},
+              c);
+      }
+    }
+    end();
+  }
+  // The `count` best complete prefixes, best first.
+  std::vector<int> best(size_t count) const {
+    std::vector<int> pool(depths_.back().size()), out;
+    for (size_t r = 0; r < pool.size(); ++r) pool[r] = static_cast<int>(r);
+    const auto& last = depths_.back();
+    while (out.size() < count && !pool.empty()) {
+      size_t b = 0;  // ranks ascend in the pool: the first of equal costs wins
+      for (size_t i = 1; i < pool.size(); ++i)
+        if (better(pref_, last[pool[i]], last[pool[b]])) b = i;
+      out.push_back(pool[b]);
+      pool.erase(pool.begin() + static_cast<std::ptrdiff_t>(b));
+    }
+    return out;
+  }
+  const Entry& final(int r) const { return depths_.back()[r]; }
+  // The world and the outcome index of each step of a complete prefix.
+  std::pair<int, std::vector<int>> path(int r) const {
+    std::vector<int> outcomes(depths_.size() - 1);
+    for (size_t depth = depths_.size() - 1; depth > 0; --depth) {
+      const Entry& e = depths_[depth][r];
+      outcomes[depth - 1] = e.outcome;
+      r = e.parent;
+    }
+    return {depths_[0][r].parent, outcomes};
+  }
+
+ private:
+  Preference pref_;
+  int cap_;
+  std::vector<std::vector<Entry>> depths_;
+  // The depth being built: slots per node, the arrival number of each.
+  std::vector<Entry> slots_;
+  std::vector<int> ids_, counts_;
+  std::vector<int32_t> where_;
+  int candidates_ = 0;
+};
+
+// The event of a path: the world's state driven by the chosen outcomes.
+Event replay(const Domain& d, const FailureModel& m, const State& s0, const Plan& plan,
+             const std::vector<int>& outcomes) {
+  Event e;
+  State s = s0;
+  std::vector<Outcome> outs;
+  for (size_t i = 0; i < plan.size(); ++i) {
+    m.outcomes(d, s, plan[i], &outs);
+    const Outcome& o = outs.at(outcomes[i]);
+    e.push_back(o.success ? Step::ok(plan[i]) : Step::failed(plan[i]));
+    if (o.exogenous.type != ExogenousType::kNone) e.push_back(Step::nature(o.exogenous));
+    applyOutcome(d, s, plan[i], o);
+  }
+  return e;
+}
+
+}  // namespace
+
+Diagnosis diagnose(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
+                   const Percepts& percepts, Preference preference, int k_alternatives) {
+  Diagnosis out;
+  out.perceived = stateFromPercepts(d, percepts);
+  if (b.worlds.empty()) return out;
+  const PerceptMatcher matcher(d, percepts);
+  const size_t n = plan.size();
+
+  // A payload that no later step can move (no grasp or moveTo of it: only
+  // their failures bring fall or shift) keeps its support to the end, so a
+  // state where such a payload contradicts the percepts reaches no
+  // agreeing leaf and is dropped (exact: the dropped mass never agrees).
+  std::vector<std::vector<int>> settled(n + 1);
+  {
+    std::vector<char> moved(d.numPayloads(), 0);
+    for (size_t t = n + 1; t-- > 0;) {
+      if (t < n && plan[t].type != ActionType::kGoTo && d.isPayload(plan[t].x))
+        moved[plan[t].x] = 1;
+      for (int x = 0; x < d.numPayloads(); ++x)
+        if (!moved[x]) settled[t].push_back(x);
+    }
+  }
+  auto viable = [&](const State& s, size_t depth) {
+    for (int x : settled[depth])
+      if (!matcher.allowsSupport(x, s.support(x))) return false;
+    return true;
+  };
+
+  // Forward: the distinct states of each depth with their mass and the
+  // branches between them (the states themselves are not kept: a history
+  // is replayed from its outcome indices). Of the last depth only the
+  // states that agree with the percepts are kept.
+  StateLayer layer, next;
+  std::vector<int> sizes;  // distinct states per depth
+  std::vector<Transitions> moves(n);
+  std::vector<double> mass, next_mass;
+  std::vector<Entry> worlds;
+  layer.reset(b.worlds[0].first);
+  for (int w = 0; w < static_cast<int>(b.worlds.size()); ++w) {
+    if (!(b.worlds[w].second > 0) || !viable(b.worlds[w].first, 0)) continue;
+    const int node = layer.intern(b.worlds[w].first);
+    if (node == static_cast<int>(mass.size())) mass.push_back(0);
+    mass[node] += b.worlds[w].second;
+    worlds.push_back({b.worlds[w].second, w, node, 0, 0, 0});
+  }
+  sizes.push_back(layer.size());
+  std::vector<char> agrees;
+  if (n == 0) {
+    State s = layer.shape();
+    for (int i = 0; i < layer.size(); ++i) {
+      layer.load(i, &s);
+      agrees.push_back(matcher.matches(s));
+    }
+  }
+  for (size_t t = 0; t < n; ++t) {
+    Transitions& mv = moves[t];
+    mv.offsets.assign(layer.size() + 1, 0);
+    mv.branches.reserve(static_cast<size_t>(layer.size()) * 2);
+    next_mass.clear();
+    auto record = [&](int from, int j, const Outcome& o, int to) {
+      if (to == static_cast<int>(next_mass.size())) next_mass.push_back(0);
+      next_mass[to] += mass[from] * o.p;
+      mv.branches.push_back(
+          {o.p, to, static_cast<int16_t>(j), !o.success, o.exogenous.type != ExogenousType::kNone});
+      mv.offsets[from + 1] = static_cast<int>(mv.branches.size());
+    };
+    next.reset(layer.shape());
+    next.reserve(layer.size());
+    const bool last = t + 1 == n;
+    forEachBranch(d, m, layer, plan[t], [&](int from, int j, const Outcome& o, const State& s) {
+      if (last ? matcher.matches(s) : viable(s, t + 1)) record(from, j, o, next.intern(s));
+    });
+    if (last) agrees.assign(next.size(), 1);
+    for (size_t i = 0; i + 1 < mv.offsets.size(); ++i)
+      mv.offsets[i + 1] = std::max(mv.offsets[i + 1], mv.offsets[i]);
+    std::swap(layer, next);
+    std::swap(mass, next_mass);
+    sizes.push_back(layer.size());
+  }
+  bool any = false;
+  for (size_t i = 0; i < agrees.size(); ++i)
+    if (agrees[i]) {
+      out.evidence += mass[i];
+      any = true;
+    }
+  if (!any) return out;
+
+  // Backward: the states from which some agreeing leaf is reachable.
+  // A useful state gets a number in its depth (slot_of), others -1.
+  std::vector<std::vector<int32_t>> slot_of(n + 1);
+  std::vector<int> useful(n + 1, 0);
+  for (size_t t = n + 1; t-- > 0;) {
+    slot_of[t].assign(sizes[t], -1);
+    for (int i = 0; i < sizes[t]; ++i) {
+      bool reaches = t == n ? agrees[i] != 0 : false;
+      if (t < n)
+        for (int k = moves[t].offsets[i]; k < moves[t].offsets[i + 1] && !reaches; ++k)
+          reaches = slot_of[t + 1][moves[t].branches[k].to] >= 0;
+      if (reaches) slot_of[t][i] = useful[t]++;
+    }
+  }
+
+  // Viterbi over the useful states: the preferred leaf, and the k+1 most
+  // probable ones for the alternatives (one table when the preference is map).
+  const int k = std::max(0, k_alternatives);
+  std::vector<Track> tracks;
+  tracks.emplace_back(preference, preference == Preference::kMap ? k + 1 : 1);
+  if (preference == Preference::kPaper && k > 0) tracks.emplace_back(Preference::kMap, k + 1);
+  for (auto& tr : tracks) {
+    tr.begin(useful[0]);
+    for (auto& e : worlds)
+      if (slot_of[0][e.node] >= 0) tr.offer(e, slot_of[0][e.node]);
+    tr.end();
+    for (size_t t = 0; t < n; ++t) tr.step(moves[t], slot_of[t + 1], useful[t + 1]);
+  }
+
+  auto explanation = [&](const Track& tr, int r) {
+    auto [world, outcomes] = tr.path(r);
+    const double p = tr.final(r).p;
+    return Explanation{world, replay(d, m, b.worlds[world].first, plan, outcomes), p,
+                       p / out.evidence};
+  };
+  const int best = tracks.front().best(1).at(0);
+  out.consistent = true;
+  out.perceived.reset();
+  out.best = explanation(tracks.front(), best);
+  out.explained = explainedSituation(b.worlds[out.best.world].first, out.best.event);
+  const int node = tracks.front().final(best).node;
+  out.state = layer.state(node);
+  out.state_posterior = mass[node] / out.evidence;
+  const Track& alt = tracks.back();
+  for (int r : alt.best(static_cast<size_t>(k) + 1)) {
+    Explanation x = explanation(alt, r);
+    if (x.world == out.best.world && x.event == out.best.event) continue;
+    if (static_cast<int>(out.alternatives.size()) < k) out.alternatives.push_back(std::move(x));
+  }
+  return out;
+}
+
+}  // namespace pegaso

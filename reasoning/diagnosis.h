@@ -1,0 +1,59 @@
+// Diagnosis (domain.md, "Perception and diagnosis"): the preferred leaf of
+// the event tree that explains the percepts, by a Viterbi pass over the
+// distinct states of each depth (the preference as a lexicographic additive
+// cost, back-pointers to recover the history), never leaf by leaf.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "reasoning/belief.h"
+#include "reasoning/failure_model.h"
+#include "reasoning/percept.h"
+
+namespace pegaso {
+
+// `map`: highest P, then fewer exogenous, then fewer failed actions.
+// `paper`: fewest exogenous, then fewest failed actions, then highest P.
+// Probabilities within a relative 1e-9 count as equal; remaining ties go to
+// the earlier world of the belief, then to the first differing step in the
+// tie order of compareTieOrder (event.h).
+enum class Preference { kMap, kPaper };
+
+// "map" or "paper"; throws InputError otherwise.
+Preference parsePreference(const std::string& name);
+const char* preferenceName(Preference p);
+
+// A consistent leaf: an initial world and an event of the plan from it.
+struct Explanation {
+  int world = 0;           // index in the belief
+  Event event;             // the leaf w, failed steps included
+  double probability = 0;  // P(W) * P(w)
+  double posterior = 0;    // probability / P(percepts)
+};
+
+struct Diagnosis {
+  // False when no leaf agrees with the percepts (unexplained: the
+  // completeness assumption was broken).
+  bool consistent = false;
+  Explanation best;            // the preferred consistent leaf
+  Situation explained;         // sit(trans(best.event)) from its world
+  State state;                 // the state of the explained situation
+  double state_posterior = 0;  // P(state | percepts)
+  double evidence = 0;         // P(percepts): the mass of the consistent leaves
+  // The k most probable consistent leaves other than `best`, in the order
+  // of `map`.
+  std::vector<Explanation> alternatives;
+  // When unexplained: the state the percepts describe, if they fix one
+  // (the belief is reset to it).
+  std::optional<State> perceived;
+};
+
+// Unknown percepts are ignored; a leaf is consistent when every known
+// percept agrees with its state (likelihood 0/1).
+Diagnosis diagnose(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
+                   const Percepts& percepts, Preference preference = Preference::kMap,
+                   int k_alternatives = 0);
+
+}  // namespace pegaso

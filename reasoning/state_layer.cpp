@@ -1,0 +1,86 @@
+#include "reasoning/state_layer.h"
+
+#include <algorithm>
+
+namespace pegaso {
+
+namespace {
+
+// A 64-bit hash of packed words, with the splitmix64 finaliser.
+uint64_t hashWords(const uint64_t* w, int n) {
+  uint64_t h = 0x9E3779B97F4A7C15ull;
+  for (int i = 0; i < n; ++i) {
+    h = (h ^ w[i]) * 0xBF58476D1CE4E5B9ull;
+    h ^= h >> 31;
+  }
+  h ^= h >> 30;
+  h *= 0xBF58476D1CE4E5B9ull;
+  h ^= h >> 27;
+  h *= 0x94D049BB133111EBull;
+  return h ^ (h >> 31);
+}
+
+}  // namespace
+
+void StateLayer::reset(const State& shape) {
+  const int width = (shape.packedSize() + 7) / 8;
+  if (width != width_ || table_.empty()) {
+    width_ = width;
+    table_.assign(64, 0);
+    key_.assign(width_, 0);
+  } else {
+    std::fill(table_.begin(), table_.end(), 0);
+  }
+  shape_ = shape;
+  size_ = 0;
+  words_.clear();
+}
+
+State StateLayer::state(int i) const {
+  State s = shape_;
+  load(i, &s);
+  return s;
+}
+
+int StateLayer::intern(const State& s) {
+  // The padding bytes of the last word stay 0.
+  s.pack(reinterpret_cast<int8_t*>(key_.data()));
+  return internPacked(key_.data());
+}
+
+int StateLayer::internPacked(const uint64_t* key) {
+  const uint64_t h = hashWords(key, width_);
+  const uint64_t tag = h & 0xFFFFFFFF00000000ull;
+  const size_t mask = table_.size() - 1;
+  size_t slot = h & mask;
+  for (uint64_t e; (e = table_[slot]) != 0; slot = (slot + 1) & mask) {
+    if ((e & 0xFFFFFFFF00000000ull) != tag) continue;
+    const int i = static_cast<int>(e & 0xFFFFFFFFull) - 1;
+    const uint64_t* w = &words_[static_cast<size_t>(i) * width_];
+    if (std::equal(w, w + width_, key)) return i;
+  }
+  table_[slot] = tag | static_cast<uint64_t>(size_ + 1);
+  words_.insert(words_.end(), key, key + width_);
+  if (2 * static_cast<size_t>(++size_) > table_.size()) rehash(table_.size() * 2);
+  return size_ - 1;
+}
+
+void StateLayer::reserve(int n) {
+  words_.reserve(static_cast<size_t>(n) * width_);
+  size_t slots = table_.size();
+  while (slots < 2 * static_cast<size_t>(n)) slots *= 2;
+  if (slots != table_.size()) rehash(slots);
+}
+
+void StateLayer::rehash(size_t slots) {
+  table_.assign(slots, 0);
+  const size_t mask = slots - 1;
+  for (int i = 0; i < size_; ++i) {
+    const uint64_t h = hashWords(&words_[static_cast<size_t>(i) * width_], width_);
+    size_t slot = h & mask;
+    while (table_[slot] != 0) slot = (slot + 1) & mask;
+    table_[slot] = (h & 0xFFFFFFFF00000000ull) | static_cast<uint64_t>(i + 1);
+  }
+}
+
+}  // namespace pegaso
