@@ -35,10 +35,8 @@ class ShippedTasks : public ::testing::Test {
 
 TEST_F(ShippedTasks, MixedTowersAndAPayloadOnTheGround) {
   State s = towers(d, {{{"l1", {"p1", "p2"}}, {"l2", {"p3"}}}, {"p4"}, "", "l0"});
-  // Only l5 is free and no goal tower's base.
-  auto unstack = move("p2", {"l5"});
-  unstack.merge(move("p3", {"l5"}));
-  EXPECT_EQ(tasks("unstack", s), unstack);
+  // Only l5 is free and no goal tower's base; p3 is parked on l2 already.
+  EXPECT_EQ(tasks("unstack", s), move("p2", {"l5"}));
   EXPECT_EQ(tasks("found", s), move("p2", {"l4"}));
   EXPECT_EQ(tasks("build", s), std::set<std::string>{});
   EXPECT_EQ(tasks("putDown", s), std::set<std::string>{});
@@ -47,12 +45,20 @@ TEST_F(ShippedTasks, MixedTowersAndAPayloadOnTheGround) {
 
 TEST_F(ShippedTasks, BuildOntoAGoodTower) {
   State s = towers(d, {{{"l1", {"p2"}}, {"l2", {"p3"}}, {"l3", {"p1"}}}, {"p4"}, "", "l0"});
+  EXPECT_EQ(tasks("unstack", s), std::set<std::string>{});  // p2 and p3 are parked
+  EXPECT_EQ(tasks("found", s), move("p2", {"l4"}));
+  EXPECT_EQ(tasks("build", s), move("p3", {"p1"}));
+  EXPECT_EQ(tasks("recover", s), move("p4", {"l4", "l5"}));
+}
+
+TEST_F(ShippedTasks, UnstackClearsGoalBasesAndTowersButLeavesParkedPayloads) {
+  // p3 sits on l3, the base p1 needs; p2 covers p1; p4 is parked on l2.
+  State s = towers(d, {{{"l1", {"p1", "p2"}}, {"l2", {"p4"}}, {"l3", {"p3"}}}, {}, "", "l0"});
   auto unstack = move("p2", {"l5"});
   unstack.merge(move("p3", {"l5"}));
   EXPECT_EQ(tasks("unstack", s), unstack);
   EXPECT_EQ(tasks("found", s), move("p2", {"l4"}));
-  EXPECT_EQ(tasks("build", s), move("p3", {"p1"}));
-  EXPECT_EQ(tasks("recover", s), move("p4", {"l4", "l5"}));
+  EXPECT_EQ(tasks("recover", s), std::set<std::string>{});
 }
 
 TEST_F(ShippedTasks, PutDownWhatIsHeld) {
