@@ -1,0 +1,49 @@
+// Executing arm motions in the world: the position actuators track a joint
+// trajectory (plain data: times and waypoints), then the gripper engages
+// (a weld) or releases.
+#pragma once
+
+#include <vector>
+
+#include "sim/world.h"
+
+namespace pegaso::sim {
+
+enum class GripperAction { kKeep, kEngage, kRelease };
+
+// One motion: arm joint waypoints (j1..j7) at increasing times (s, from 0),
+// interpolated linearly; then what the gripper does (kEngage holds `payload`).
+struct ArmMotion {
+  std::vector<double> t;
+  std::vector<std::vector<double>> q;
+  GripperAction after = GripperAction::kKeep;
+  int payload = -1;
+};
+
+struct TrackingOptions {
+  // The reference is updated every this many physics steps.
+  int control_period = 5;
+  // After the last waypoint, hold until every joint is this close (rad) and
+  // this slow (rad/s), for at most max_hold seconds.
+  double tolerance = 0.004;
+  double velocity = 0.05;
+  double max_hold = 0.5;
+  // After a release, step this long so the payload comes down on its support (s).
+  double release_time = 0.06;
+};
+
+struct TrackingResult {
+  int steps = 0;
+  // The largest joint error (rad) when the hold ended.
+  double final_error = 0;
+  bool converged = true;
+};
+
+// Tracks m from the arm's current state (the motion should start there):
+// ctrl = q_ref + (damping / kp) dq_ref, the feed-forward of assets/arm.xml.
+TrackingResult track(World& w, const ArmMotion& m, const TrackingOptions& o = {});
+
+// Steps with the arm holding its current target for `seconds`.
+int hold(World& w, double seconds);
+
+}  // namespace pegaso::sim

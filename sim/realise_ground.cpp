@@ -1,0 +1,91 @@
+#include "sim/realise_ground.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/arm_geometry.h"
+
+namespace pegaso::sim {
+
+namespace {
+
+// Uniform in [0, 1) from the raw 64-bit output, the same on every platform.
+double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+const mjtNum* geomSize(const World& w, int x) {
+  return w.model()->geom_size + 3 * w.index().payload_geom[x];
+}
+
+}  // namespace
+
+double restingHalfHeight(const World& w, int x) {
+  const mjtNum* s = geomSize(w, x);
+  switch (w.model()->geom_type[w.index().payload_geom[x]]) {
+    case mjGEOM_CYLINDER:
+      return s[1];
+    case mjGEOM_SPHERE:
+      return s[0];
+    default:  // box, ellipsoid
+      return s[2];
+  }
+}
+
+double footprintRadius(const World& w, int x) {
+  const mjtNum* s = geomSize(w, x);
+  switch (w.model()->geom_type[w.index().payload_geom[x]]) {
+    case mjGEOM_CYLINDER:
+    case mjGEOM_SPHERE:
+      return s[0];
+    default:
+      return std::hypot(s[0], s[1]);
+  }
+}
+
+std::vector<Disc> payloadFootprints(const World& w, int except) {
+  std::vector<Disc> out;
+  for (int x = 0; x < w.domain().numPayloads(); ++x) {
+    if (x == except || x == w.held()) continue;
+    PayloadExtent e = w.payloadExtent(x);
+    out.push_back({e.centre[0], e.centre[1], footprintRadius(w, x)});
+  }
+  return out;
+}
+
+std::optional<std::array<double, 2>> freeGroundSpot(const Places& places, double radius,
+                                                    const std::vector<Disc>& taken,
+                                                    std::mt19937_64& rng) {
+  const Region& p = places.pallet;
+  const double margin = radius + kGroundClearance;
+  const double lo_x = p.x - p.hx + margin, hi_x = p.x + p.hx - margin;
+  const double lo_y = p.y - p.hy + margin, hi_y = p.y + p.hy - margin;
+  if (lo_x >= hi_x || lo_y >= hi_y) return std::nullopt;
+  for (int draw = 0; draw < 20000; ++draw) {
+    const double x = lo_x + uniform01(rng) * (hi_x - lo_x);
+    const double y = lo_y + uniform01(rng) * (hi_y - lo_y);
+    const double reach = std::hypot(x, y);
+    if (reach < kArmMinReach + 0.05 || reach > kArmMaxReach - 0.05) continue;
+    // Clear of every slot: the disc's distance to the slot's rectangle.
+    bool free = std::all_of(places.landmarks.begin(), places.landmarks.end(), [&](const Region& l) {
+      const double dx = std::max(std::abs(x - l.x) - l.hx, 0.0);
+      const double dy = std::max(std::abs(y - l.y) - l.hy, 0.0);
+      return std::hypot(dx, dy) > margin;
+    });
+    free = free && std::all_of(taken.begin(), taken.end(), [&](const Disc& d) {
+             return std::hypot(x - d.x, y - d.y) > radius + d.r + kGroundClearance;
+           });
+    if (free) return std::array<double, 2>{x, y};
+  }
+  return std::nullopt;
+}
+
+void teleportPayload(World& w, int x, const Vec3& centre, double yaw) {
+  const mjModel* m = w.model();
+  mjData* d = w.data();
+  const int joint = m->body_jntadr[w.index().payload_body[x]];
+  mjtNum* q = d->qpos + m->jnt_qposadr[joint];
+  q[0] = centre[0], q[1] = centre[1], q[2] = centre[2];
+  q[3] = std::cos(yaw / 2), q[4] = 0, q[5] = 0, q[6] = std::sin(yaw / 2);
+  std::fill_n(d->qvel + m->jnt_dofadr[joint], 6, 0.0);
+}
+
+}  // namespace pegaso::sim
