@@ -17,6 +17,8 @@ constexpr int kGateFailed = 3;
 
 void addCheck(CLI::App& app, Runner* selected);
 void addRun(CLI::App& app, Runner* selected);
+void addEp(CLI::App& app, Runner* selected);
+void addDiagnose(CLI::App& app, Runner* selected);
 void addTasks(CLI::App& app, Runner* selected);
 
 }  // namespace pegaso::cli

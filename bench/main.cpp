@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   cli::Runner selected;
   cli::addCheck(app, &selected);
   cli::addRun(app, &selected);
+  cli::addEp(app, &selected);
+  cli::addDiagnose(app, &selected);
   cli::addTasks(app, &selected);
   try {
     app.parse(argc, argv);
