@@ -1,9 +1,11 @@
 #include "controller/golog_interpreter.h"
 
+#include <deque>
 #include <set>
 #include <stdexcept>
 
 #include "controller/golog_eval.h"
+#include "reasoning/error.h"
 
 namespace pegaso::golog {
 
@@ -42,13 +44,8 @@ class Search {
  public:
   Search(const Library& lib, const Goal& goal, const Limits& limits, const FindPath& find_path,
          const State& s0)
-      : lib_(lib), limits_(limits), find_path_(find_path) {
-    states_.assign(limits.max_depth + 1, s0);
-    evals_.reserve(states_.size());
-    for (auto& s : states_) {
-      evals_.emplace_back(lib.domain(), &lib, &goal);
-      evals_.back().setState(s);
-    }
+      : lib_(lib), goal_(goal), limits_(limits), find_path_(find_path) {
+    grow(s0);
   }
 
   Traces run(int proc, const std::vector<PlaceId>& args) {
@@ -161,15 +158,26 @@ class Search {
       return;
     }
     if (find_path_ && !find_path_(s, a)) return;
-    int d = depth();
-    states_[d + 1] = progress(lib_.domain(), s, a);
-    evals_[d + 1].setState(states_[d + 1]);
+    size_t d = trace_.size();
+    if (states_.size() == d + 1) {
+      grow(progress(lib_.domain(), s, a));
+    } else {
+      states_[d + 1] = progress(lib_.domain(), s, a);
+      evals_[d + 1].setState(states_[d + 1]);
+    }
     trace_.push_back(a);
     int calls = calls_;
     calls_ = 0;
     resume(k);
     calls_ = calls;
     trace_.pop_back();
+  }
+
+  // One more depth: its state and its evaluator (a deque keeps both in place).
+  void grow(State s) {
+    states_.push_back(std::move(s));
+    evals_.emplace_back(lib_.domain(), &lib_, &goal_);
+    evals_.back().setState(states_.back());
   }
 
   void record() {
@@ -183,10 +191,11 @@ class Search {
   }
 
   const Library& lib_;
+  const Goal& goal_;
   const Limits& limits_;
   const FindPath& find_path_;
-  std::vector<State> states_;
-  std::vector<Evaluator> evals_;
+  std::deque<State> states_;  // states_[k]: the state after the first k actions of trace_
+  std::deque<Evaluator> evals_;
   Plan trace_;
   std::set<Plan> seen_;
   Traces out_;
@@ -201,6 +210,9 @@ Traces doProc(const Library& lib, const Goal& goal, int proc, const std::vector<
               const State& s, const Limits& limits, const FindPath& find_path) {
   if (limits.max_depth < 0 || limits.max_traces < 0)
     throw std::invalid_argument("doProc: negative limits");
+  if (limits.max_depth > kMaxSearchDepth)
+    throw InputError("max_depth " + std::to_string(limits.max_depth) + " is above " +
+                     std::to_string(kMaxSearchDepth) + ", the deepest search the interpreter runs");
   return Search(lib, goal, limits, find_path, s).run(proc, args);
 }
 

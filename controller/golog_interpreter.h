@@ -16,6 +16,10 @@
 
 namespace pegaso::golog {
 
+// The search recurses once per program step, so its depth is capped: a
+// max_depth above this is bad input (InputError).
+constexpr int kMaxSearchDepth = 1000;
+
 // Bounds of the search. Each one that is hit is reported (Bounds).
 struct Limits {
   int max_depth = 12;              // actions in one trace
@@ -54,7 +58,8 @@ struct Traces {
 // resolved, depth first, in program order (an iteration `*` tries zero
 // iterations first, a pi its objects in id order). A loop iteration that
 // performs no action is not repeated: it cannot lead anywhere new. Throws
-// std::invalid_argument when `args` does not match the procedure.
+// std::invalid_argument when `args` does not match the procedure, InputError
+// when limits.max_depth is above kMaxSearchDepth.
 Traces doProc(const Library& lib, const Goal& goal, int proc, const std::vector<PlaceId>& args,
               const State& s, const Limits& limits, const FindPath& find_path = {});
 // The same for a procedure without parameters, by name.

@@ -193,6 +193,16 @@ TEST_F(GologDo, RecursionWithoutActionsHitsTheCallBound) {
   EXPECT_EQ(t.bounded.describe(), "max_calls");
 }
 
+TEST_F(GologDo, TheDeepestSearchRunsAndADeeperOneIsBadInput) {
+  Traces t = upTo(kMaxSearchDepth, "while true do goTo(l1) end");
+  EXPECT_TRUE(t.traces.empty());  // the loop never ends
+  EXPECT_TRUE(t.bounded.depth);
+  Traces last = upTo(kMaxSearchDepth, "while !eeAt(l2) do (goTo(l2) | goTo(l1)) end");
+  EXPECT_EQ(last.traces.size(), static_cast<size_t>(kMaxSearchDepth));
+  EXPECT_EQ(last.traces.back().actions.size(), static_cast<size_t>(kMaxSearchDepth));
+  EXPECT_THROW(upTo(kMaxSearchDepth + 1, "nil"), InputError);
+}
+
 TEST_F(GologDo, FindPathFiltersActionsInTheirState) {
   FindPath no_l1 = [&](const State&, const Action& a) { return a.x != id(d, "l1"); };
   EXPECT_EQ(texts(d, run(d, "proc main() pi x in Place: goTo(x) end", s0, {}, {}, no_l1)),
