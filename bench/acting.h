@@ -1,11 +1,17 @@
 // Acting in the MuJoCo world: the local planner (controller/) plugged into
-// the world (sim/). Motions pass between them as plain data.
+// the world (sim/), with failure injection and the truth check. Motions pass
+// between the two as plain data (times and joint waypoints).
 #pragma once
 
+#include <cstdint>
+#include <random>
+#include <string>
 #include <vector>
 
 #include "controller/planner.h"
+#include "reasoning/event.h"
 #include "sim/executor.h"
+#include "sim/injector.h"
 #include "sim/world.h"
 
 namespace pegaso {
@@ -19,7 +25,70 @@ controller::PlannerOptions plannerOptionsFor(const sim::World& w);
 // with its weld offset (the payload's body in the gripper's frame).
 controller::PlanningScene planningScene(const sim::World& w);
 
-// A planned motion as the world's executor takes it.
+// A planned motion as the world's executor takes it (`payload`: what an
+// engage holds).
 sim::ArmMotion toArmMotion(const controller::Motion& m, int payload);
+
+// One executed action: what was injected, what it cost, and the truth check.
+struct ActionReport {
+  Action action;
+  Outcome outcome;
+  // False when something that had to move found no path (the action's own
+  // motion, or the arm's way to `lost`): the realisation is then incomplete.
+  bool planned = true;
+  int physics_steps = 0;
+  double sim_seconds = 0;
+  double planner_seconds = 0;
+  double wall_seconds = 0;
+  // sit(trans(true history)) computed by reasoning, and the state read from physics.
+  State expected, physical;
+  bool mismatch() const { return !(expected == physical); }
+};
+
+// A realisation mismatch: after action `index` the physical state is not
+// the one the true history reaches.
+struct Mismatch {
+  int index = 0;
+  std::string action;
+  State expected, physical;
+  uint64_t seed = 0;
+};
+
+// Executes control actions in a world with injected failures. The world
+// must be at rest in its initial state; the Actor borrows it.
+class Actor {
+ public:
+  // Injects the scenario's `injection` model (its `model` by default).
+  Actor(const Scenario& s, sim::World& w, uint64_t seed);
+  Actor(const Scenario& s, sim::World& w, uint64_t seed, FailureModel injected);
+
+  // Samples a's outcome in the true state, realises it, checks the truth.
+  ActionReport execute(const Action& a);
+  // Realises the given outcome instead of a sampled one (tests); the
+  // outcome is recorded in the true history as if it had been sampled.
+  ActionReport realise(const Action& a, const Outcome& o);
+
+  const Event& history() const { return injector_.history(); }
+  const std::vector<Mismatch>& mismatches() const { return mismatches_; }
+  const State& initial() const { return initial_; }
+  controller::Planner& planner() { return planner_; }
+  sim::World& world() { return world_; }
+
+ private:
+  ActionReport run(const Action& a, const Outcome& o, const State& before);
+  // Tracks motions, adding their steps to r.
+  void track(const std::vector<controller::Motion>& motions, int payload, ActionReport& r);
+  // Moves the end effector to no place (a slip, or after its payload went).
+  void goLost(const State& now, ActionReport& r);
+
+  sim::World& world_;
+  Domain domain_;
+  controller::Planner planner_;
+  sim::FailureInjector injector_;
+  std::mt19937_64 rng_;  // the realisation's own stream
+  uint64_t seed_;
+  State initial_;
+  std::vector<Mismatch> mismatches_;
+};
 
 }  // namespace pegaso

@@ -128,12 +128,12 @@ Pose Planner::placePose(PlaceId y, const PlanningScene& scene) {
 }
 
 bool Planner::segmentCollides(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
-                              const CollisionScene& scene, int* checks) {
+                              const CollisionScene& scene, int* checks, bool with_start) {
   const auto& reach = scene.held_body >= 0 ? reach_held_ : reach_plain_;
   double travel = 0;
   for (int j = 0; j < arm_.dof(); ++j) travel += std::abs(b[j] - a[j]) * reach[j];
   const int n = std::max(1, static_cast<int>(std::ceil(travel / o_.max_link_step)));
-  for (int i = 0; i <= n; ++i) {
+  for (int i = with_start ? 0 : 1; i <= n; ++i) {
     if (checks) ++*checks;
     if (collision_.collides(a + (b - a) * (static_cast<double>(i) / n), scene)) return true;
   }

@@ -27,8 +27,10 @@ struct PlaceGeometry {
   double hover = 0.02;
   // grasp: the payload is lifted this far off its support (m).
   double lift = 0.03;
-  // moveTo: the payload's bottom this far above the destination when released (m).
+  // moveTo: the payload's bottom this far above the destination when released (m),
+  // after a straight descent of at least `approach` (m).
   double place_gap = 0.003;
+  double approach = 0.03;
   // grasp: the tool tip this far above the payload's top when it engages (m).
   double contact_gap = 0.001;
   // Transfers pass at least this far above everything on the pallet (m).
@@ -108,13 +110,15 @@ class Planner {
   // Arm configuration of a full qpos.
   Eigen::VectorXd armOf(const std::vector<double>& qpos) const { return arm_.armOf(qpos.data()); }
   const ArmModel& arm() const { return arm_; }
+  const PlannerOptions& options() const { return o_; }
   const Domain& domain() const { return domain_; }
   int payloadBody(int x) const { return payload_body_[x]; }
   // Solves IK for a tool pose, seeded at q; nullopt when unreachable.
   std::optional<Eigen::VectorXd> solveIk(const Pose& target, const Eigen::VectorXd& seed);
-  // True when the straight segment a -> b collides anywhere (bounded steps).
+  // True when the straight segment a -> b collides anywhere (bounded
+  // steps; a itself only `with_start`).
   bool segmentCollides(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
-                       const CollisionScene& scene, int* checks = nullptr);
+                       const CollisionScene& scene, int* checks = nullptr, bool with_start = true);
 
  private:
   // One motion to check: its keys, the world it moves in, the gripper after it.

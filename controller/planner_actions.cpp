@@ -10,6 +10,16 @@ namespace {
 
 double yawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
 
+// Ways through the keys of a transit (start, up, over, target), most direct
+// first: straight to the target, then skipping the climb, then all of it.
+// The climb-free and direct ones are tried only where `direct`.
+void addShortcuts(const std::vector<Eigen::VectorXd>& keys, bool direct,
+                  std::vector<std::vector<Eigen::VectorXd>>& out) {
+  if (direct && keys.size() > 2) out.push_back({keys.front(), keys.back()});
+  if (direct && keys.size() > 3) out.push_back({keys.front(), keys[2], keys.back()});
+  out.push_back(keys);
+}
+
 std::optional<ActionPath> none(NoPath* why, NoPath reason) {
   if (why) *why = reason;
   return std::nullopt;
@@ -21,11 +31,16 @@ std::optional<ActionPath> Planner::check(const std::vector<MotionSpec>& motions,
                                          int ik_iterations) {
   ActionPath path;
   path.ik_iterations = ik_iterations;
+  // The trajectory as it will be tracked: every waypoint and the straight
+  // lines between them.
   for (const MotionSpec& m : motions) {
-    for (size_t k = 1; k < m.keys.size(); ++k)
-      if (segmentCollides(m.keys[k - 1], m.keys[k], m.scene, &path.collision_checks))
-        return std::nullopt;
-    path.motions.push_back(makeMotion(m.keys, o_.timing, m.after));
+    Motion motion = makeMotion(m.keys, o_.timing, m.after);
+    for (size_t k = 1; k < motion.q.size(); ++k) {
+      Eigen::Map<const Eigen::VectorXd> a(motion.q[k - 1].data(), arm_.dof());
+      Eigen::Map<const Eigen::VectorXd> b(motion.q[k].data(), arm_.dof());
+      if (segmentCollides(a, b, m.scene, &path.collision_checks, k == 1)) return std::nullopt;
+    }
+    path.motions.push_back(std::move(motion));
     path.keys.push_back(m.keys);
   }
   return path;
@@ -63,9 +78,7 @@ std::optional<ActionPath> Planner::goToPath(PlaceId y, const PlanningScene& scen
     for (double extra : {0.0, 0.1}) {
       auto keys = transit(q0, target.p, yawOf(target.R), std::max(clear, target.p.z()) + extra,
                           &iterations);
-      if (!keys) continue;
-      if (extra == 0.0) candidates.push_back({q0, keys->back()});
-      candidates.push_back(*keys);
+      if (keys) addShortcuts(*keys, extra == 0.0, candidates);
     }
     if (candidates.empty()) return none(why, NoPath::kNoIk);
   }
@@ -148,8 +161,14 @@ std::optional<ActionPath> Planner::moveToPath(int x, PlaceId y, const PlanningSc
     auto up = solveIk(toolDown(retreat, yaw), keys->back());
     iterations += ik_.lastIterations();
     if (!up) continue;
+    // The last stretch is a straight descent onto y: through a pre-place key
+    // above the place, or the transit's own key over it.
     std::vector<std::vector<Eigen::VectorXd>> candidates;
-    if (extra == 0.0) candidates.push_back({q0, keys->back()});
+    auto pre =
+        solveIk(toolDown(tip + Eigen::Vector3d(0, 0, o_.places.approach), yaw), keys->back());
+    iterations += ik_.lastIterations();
+    if (extra == 0.0 && pre) candidates.push_back({q0, *pre, keys->back()});
+    if (extra == 0.0 && keys->size() > 3) candidates.push_back({q0, (*keys)[2], keys->back()});
     candidates.push_back(*keys);
     for (auto& k : candidates) {
       MotionSpec put{k, carry, GripperCommand::kRelease};

@@ -1,5 +1,6 @@
-// Smooth joint-space trajectories: straight lines between key
-// configurations, each timed by a minimum-jerk profile (at rest at every key).
+// Smooth joint-space trajectories through key configurations: quintic
+// segments, at rest at the first and last key, passing the keys between
+// without stopping where every joint keeps its direction.
 #pragma once
 
 #include <Eigen/Dense>
@@ -21,8 +22,8 @@ struct Motion {
 };
 
 struct TimingOptions {
-  double max_velocity = 2.5;       // rad/s, every joint
-  double max_acceleration = 12.0;  // rad/s^2
+  double max_velocity = 3.5;       // rad/s, every joint
+  double max_acceleration = 25.0;  // rad/s^2
   double min_duration = 0.08;      // s, per straight segment
   double sample = 0.01;            // s between waypoints
 };
@@ -33,14 +34,17 @@ double segmentDuration(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const
 // The minimum-jerk position at phase tau in [0, 1] (0 at a, 1 at b).
 double minimumJerk(double tau);
 
-// A motion through the keys (at least one), stopping at each.
+// A motion through the keys (at least one). Each segment takes the time a
+// minimum-jerk move would (segmentDuration); at an inner key a joint moves
+// on at the mean of its two neighbouring segments' mean velocities when they
+// have one sign, else it stops there. Accelerations are zero at the keys.
 Motion makeMotion(const std::vector<Eigen::VectorXd>& keys, const TimingOptions& o,
                   GripperCommand after = GripperCommand::kKeep);
 
-// The keys of a path through `keys` that stops at `fraction` in (0, 1) of
-// its length (the largest joint's travel) and comes back along itself to
-// its start: a failed action that stops short and returns.
-std::vector<Eigen::VectorXd> stopShortAndReturn(const std::vector<Eigen::VectorXd>& keys,
-                                                double fraction);
+// A failed action that stops short and returns: along the very path of m
+// (its waypoints), out to `fraction` in (0, 1) of its length (the largest
+// joint's travel, summed over waypoints) and back to its start, each way
+// timed by a minimum-jerk profile. Nothing is held or released after it.
+Motion stopShortAndReturn(const Motion& m, double fraction, const TimingOptions& o);
 
 }  // namespace pegaso::controller

@@ -4,13 +4,11 @@
 #include <cmath>
 
 #include "sim/arm_geometry.h"
+#include "sim/injector.h"
 
 namespace pegaso::sim {
 
 namespace {
-
-// Uniform in [0, 1) from the raw 64-bit output, the same on every platform.
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 const mjtNum* geomSize(const World& w, int x) {
   return w.model()->geom_size + 3 * w.index().payload_geom[x];
