@@ -1,0 +1,133 @@
+#include "sim/world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "sim/mjcf.h"
+
+namespace pegaso::sim {
+
+World::World(const Scenario& s, uint64_t seed)
+    : domain_(Domain::fromScenario(s)), seed_(seed), mjcf_(buildMjcf(s, seed)) {
+  installMujocoHooks();
+  model_ = loadModel({{kWorldFile, mjcf_}, {kArmFile, armMjcf()}}, kWorldFile);
+  data_ = makeData(model_.get());
+  index_ = indexModel(model_.get(), domain_);
+  // The keyframe lists the arm first, then the payloads: check the compiler
+  // laid qpos out that way before trusting it.
+  for (int i = 0; i < kArmJoints; ++i)
+    if (index_.arm_qpos[i] != i) throw std::logic_error("arm joints are not first in qpos");
+  for (int x = 0; x < domain_.numPayloads(); ++x) {
+    int joint = model_->body_jntadr[index_.payload_body[x]];
+    if (model_->jnt_qposadr[joint] != kArmJoints + 7 * x)
+      throw std::logic_error("payload free joints are not in scenario order");
+  }
+  mj_resetDataKeyframe(model_.get(), data_.get(), mj_name2id(model_.get(), mjOBJ_KEY, "initial"));
+  mj_forward(model_.get(), data_.get());
+  index_.places.home_ee = eePosition();
+  for (int j = 0; j < kArmJoints; ++j) bias_[j] = data_->qfrc_bias[index_.arm_dof[j]];
+}
+
+void World::step(int n) {
+  mjModel* m = model_.get();
+  mjData* d = data_.get();
+  // The compensation of each step is the bias mj_step computed for the
+  // state before the previous one (a 2 ms lag), never the one mj_forward
+  // below recomputes: how step() calls are split does not change physics.
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < kArmJoints; ++j) d->qfrc_applied[index_.arm_dof[j]] = bias_[j];
+    mj_step(m, d);
+    for (int j = 0; j < kArmJoints; ++j) bias_[j] = d->qfrc_bias[index_.arm_dof[j]];
+  }
+  // mj_forward rewrites the solver's warm start and renormalises the free
+  // joints' quaternions in qpos (MuJoCo 2.2.2), which the next mj_step does
+  // again, not bit for bit idempotently: keep both as mj_step left them.
+  scratch_.assign(d->qacc_warmstart, d->qacc_warmstart + m->nv);
+  scratch_.insert(scratch_.end(), d->qpos, d->qpos + m->nq);
+  mj_forward(m, d);
+  std::copy_n(scratch_.begin(), m->nv, d->qacc_warmstart);
+  std::copy_n(scratch_.begin() + m->nv, m->nq, d->qpos);
+}
+
+bool World::unstable() const {
+  for (int w : {mjWARN_BADQACC, mjWARN_CONTACTFULL, mjWARN_CNSTRFULL, mjWARN_INERTIA})
+    if (data_->warning[w].number > 0) return true;
+  for (int i = 0; i < model_->nq; ++i)
+    if (!std::isfinite(data_->qpos[i])) return true;
+  return false;
+}
+
+std::array<double, kArmJoints> World::armQpos() const {
+  std::array<double, kArmJoints> q;
+  for (int i = 0; i < kArmJoints; ++i) q[i] = data_->qpos[index_.arm_qpos[i]];
+  return q;
+}
+
+void World::setArmTarget(const std::array<double, kArmJoints>& q) {
+  for (int i = 0; i < kArmJoints; ++i) data_->ctrl[index_.arm_actuator[i]] = q[i];
+}
+
+void World::teleportArm(const std::array<double, kArmJoints>& q) {
+  for (int i = 0; i < kArmJoints; ++i) {
+    data_->qpos[index_.arm_qpos[i]] = q[i];
+    data_->qvel[index_.arm_dof[i]] = 0;
+  }
+  setArmTarget(q);
+  mj_forward(model_.get(), data_.get());
+  for (int j = 0; j < kArmJoints; ++j) bias_[j] = data_->qfrc_bias[index_.arm_dof[j]];
+}
+
+void World::engageGrasp(int x) {
+  releaseGrasp();
+  mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  const int g = index_.gripper_body, p = index_.payload_body.at(x), eq = index_.grasp_eq[x];
+  // eq_data of a weld: anchor (3), then the pose of body2 in body1's frame
+  // (position 3, quaternion 4), then the torque scale.
+  mjtNum gq_inv[4], rel_q[4], dp[3];
+  mju_negQuat(gq_inv, d->xquat + 4 * g);
+  mju_mulQuat(rel_q, gq_inv, d->xquat + 4 * p);
+  mju_sub3(dp, d->xpos + 3 * p, d->xpos + 3 * g);
+  mjtNum* data = m->eq_data + mjNEQDATA * eq;
+  mju_zero3(data);
+  mju_rotVecQuat(data + 3, dp, gq_inv);
+  mju_copy4(data + 6, rel_q);
+  m->eq_active[eq] = 1;
+}
+
+void World::releaseGrasp() {
+  for (int eq : index_.grasp_eq) model_->eq_active[eq] = 0;
+}
+
+int World::held() const {
+  for (int x = 0; x < domain_.numPayloads(); ++x)
+    if (model_->eq_active[index_.grasp_eq[x]]) return x;
+  return State::kNone;
+}
+
+Vec3 World::eePosition() const {
+  const mjtNum* p = data_->site_xpos + 3 * index_.ee_site;
+  return {p[0], p[1], p[2]};
+}
+
+PayloadExtent World::payloadExtent(int x) const {
+  return sim::payloadExtent(model_.get(), data_.get(), index_, x);
+}
+
+Vec3 World::preGraspPosition(PlaceId y) const {
+  if (domain_.isPayload(y)) {
+    PayloadExtent e = payloadExtent(y);
+    return {e.centre[0], e.centre[1], e.top + kApproachClearance};
+  }
+  if (domain_.isLandmark(y)) {
+    const Region& l = index_.places.landmarks[y - domain_.numPayloads()];
+    return {l.x, l.y, index_.places.pallet_top + kApproachClearance};
+  }
+  if (y == domain_.l0()) return index_.places.home_ee;
+  throw std::invalid_argument("preGraspPosition: not a payload, landmark or l0");
+}
+
+State World::trueState() const { return readState(model_.get(), data_.get(), index_, domain_); }
+
+}  // namespace pegaso::sim

@@ -1,0 +1,91 @@
+// The MuJoCo world of one scenario: its own model (grasping toggles welds
+// in mjModel), its data, stepping with the arm's gravity compensation, the
+// grasp, and the true state read back from physics.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "reasoning/domain.h"
+#include "reasoning/scenario.h"
+#include "reasoning/state.h"
+#include "sim/mujoco_handles.h"
+#include "sim/truth.h"
+
+namespace pegaso::sim {
+
+// Steps settle() runs: 0.6 s at the default 2 ms step.
+constexpr int kSettleSteps = 300;
+
+class World {
+ public:
+  // Builds and compiles the model of `s` (sim/mjcf.h), ground payloads
+  // placed by `seed`, and puts everything in its initial configuration: the
+  // arm at l0 holding its pose, payloads as the initial towers. Throws
+  // InputError when the ground payloads find no room, MujocoError when the
+  // model does not compile.
+  World(const Scenario& s, uint64_t seed);
+  World(World&&) noexcept = default;
+  World& operator=(World&&) noexcept = default;
+
+  const mjModel* model() const { return model_.get(); }
+  // The model this world owns, for what lives there in MuJoCo 2.2.2 (eq_active).
+  mjModel* mutableModel() { return model_.get(); }
+  mjData* data() { return data_.get(); }
+  const mjData* data() const { return data_.get(); }
+  const Domain& domain() const { return domain_; }
+  const ModelIndex& index() const { return index_; }
+  // The generated world.xml (assets/arm.xml is included by name).
+  const std::string& mjcf() const { return mjcf_; }
+  uint64_t seed() const { return seed_; }
+
+  // n physics steps. Before each, the arm's joints get their gravity and
+  // Coriolis forces (qfrc_bias, one step old) as qfrc_applied, as a
+  // position-controlled arm's controller would. Afterwards data() is current
+  // (mj_forward): poses and contacts match qpos. Splitting n into several
+  // calls gives the same trajectory, bit for bit.
+  void step(int n = 1);
+  // kSettleSteps steps, letting the payloads come to rest.
+  void settle() { step(kSettleSteps); }
+  // True when physics can no longer be trusted: it diverged (a bad
+  // acceleration, a non-finite qpos) or ran out of room for contacts.
+  bool unstable() const;
+
+  // Arm joint positions and their commanded targets (j1..j7).
+  std::array<double, kArmJoints> armQpos() const;
+  void setArmTarget(const std::array<double, kArmJoints>& q);
+  // Places the arm at `q` at rest with its target there too (no dynamics).
+  void teleportArm(const std::array<double, kArmJoints>& q);
+
+  // Grasp: holds payload x where it is, relative to the gripper, by
+  // enabling weld grasp_<x> with the current relative pose (no jump). At
+  // most one payload is held; engaging another releases the first.
+  void engageGrasp(int x);
+  void releaseGrasp();
+  // The held payload, or State::kNone.
+  int held() const;
+
+  // Positions in the world frame (m): the tool tip, a payload's centre.
+  Vec3 eePosition() const;
+  PayloadExtent payloadExtent(int x) const;
+  // Where goTo(y) puts the tool tip: kApproachClearance above the top of a
+  // payload or the surface of a landmark, or the home tip for l0.
+  Vec3 preGraspPosition(PlaceId y) const;
+
+  // The true state, from physics (sim/truth.h), in names or in ids.
+  State trueState() const;
+  Towers trueTowers() const { return trueState().toTowers(domain_); }
+
+ private:
+  Domain domain_;
+  uint64_t seed_;
+  std::string mjcf_;
+  ModelPtr model_;
+  DataPtr data_;
+  ModelIndex index_;
+  std::array<double, kArmJoints> bias_{};  // the gravity compensation applied next
+  std::vector<mjtNum> scratch_;            // for step()
+};
+
+}  // namespace pegaso::sim

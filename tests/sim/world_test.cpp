@@ -1,0 +1,133 @@
+#include "sim/world.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "reasoning/error.h"
+#include "sim/arm_geometry.h"
+#include "sim/layout.h"
+#include "sim_fixtures.h"
+
+namespace pegaso::sim {
+namespace {
+
+double distance(const Vec3& a, const Vec3& b) {
+  return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+}
+
+TEST(World, SettlesWithNoPayloadMovingMoreThanTwoMillimetres) {
+  World w(testing::mixedScenario(), 3);
+  std::vector<Vec3> before;
+  for (int x = 0; x < w.domain().numPayloads(); ++x) before.push_back(w.payloadExtent(x).centre);
+  w.settle();
+  for (int x = 0; x < w.domain().numPayloads(); ++x)
+    EXPECT_LT(distance(w.payloadExtent(x).centre, before[x]), 0.002) << w.domain().name(x);
+  // And they are at rest, not merely passing through.
+  for (int i = 0; i < w.model()->nv; ++i) EXPECT_LT(std::abs(w.data()->qvel[i]), 0.01) << i;
+  EXPECT_FALSE(w.unstable());
+}
+
+TEST(World, ArmStartsAtHomeAndHoldsIt) {
+  World w(testing::mixedScenario(), 3);
+  auto q = w.armQpos();
+  for (int i = 0; i < kArmJoints; ++i) EXPECT_DOUBLE_EQ(q[i], kHomePose[i]);
+  Vec3 home = w.eePosition();
+  // Tool pointing down at home, well above every payload.
+  const mjtNum* r = w.data()->site_xmat + 9 * w.index().ee_site;
+  EXPECT_LT(r[8], -0.999);
+  for (int x = 0; x < w.domain().numPayloads(); ++x)
+    EXPECT_GT(home[2] - w.payloadExtent(x).top, 0.25);
+  w.settle();
+  EXPECT_LT(distance(w.eePosition(), home), 0.001);
+}
+
+TEST(World, TowersStandCentredOnTheirLandmarks) {
+  Scenario s = testing::mixedScenario();
+  auto at = initialPositions(s, 3);
+  // p1..p4 on l1, bottom first, each resting on the one below.
+  double z = 0;
+  for (int x = 0; x < 4; ++x) {
+    EXPECT_DOUBLE_EQ(at[x][0], 0.40);
+    EXPECT_DOUBLE_EQ(at[x][1], -0.20);
+    EXPECT_DOUBLE_EQ(at[x][2], z + s.payloads[x].halfHeight());
+    z += 2 * s.payloads[x].halfHeight();
+  }
+}
+
+TEST(World, GroundPayloadsLieOnFreeReachablePalletSurface) {
+  Scenario s = testing::mixedScenario();
+  for (uint64_t seed : {1, 2, 3, 99}) {
+    auto at = initialPositions(s, seed);
+    for (int x : {6, 7}) {
+      const auto f = s.payloads[x].halfFootprint();
+      EXPECT_DOUBLE_EQ(at[x][2], s.payloads[x].halfHeight());
+      const double r = std::hypot(at[x][0], at[x][1]);
+      EXPECT_GE(r, kArmMinReach);
+      EXPECT_LE(r, kArmMaxReach);
+      EXPECT_LE(std::abs(at[x][0] - s.pallet.at[0]) + f[0], s.pallet.size[0] / 2);
+      EXPECT_LE(std::abs(at[x][1] - s.pallet.at[1]) + f[1], s.pallet.size[1] / 2);
+      for (const auto& l : s.landmarks)
+        EXPECT_TRUE(std::abs(at[x][0] - l.at[0]) >= f[0] + l.size[0] ||
+                    std::abs(at[x][1] - l.at[1]) >= f[1] + l.size[1])
+            << "seed " << seed << " payload " << x << " on " << l.name;
+    }
+    const auto f6 = s.payloads[6].halfFootprint(), f7 = s.payloads[7].halfFootprint();
+    EXPECT_TRUE(std::abs(at[6][0] - at[7][0]) >= f6[0] + f7[0] ||
+                std::abs(at[6][1] - at[7][1]) >= f6[1] + f7[1]);
+  }
+}
+
+TEST(World, GroundPlacementFollowsTheSeed) {
+  Scenario s = testing::mixedScenario();
+  EXPECT_EQ(initialPositions(s, 5), initialPositions(s, 5));
+  EXPECT_NE(initialPositions(s, 5), initialPositions(s, 6));
+}
+
+TEST(World, NoRoomForGroundPayloadsIsBadInput) {
+  Scenario s = testing::singleScenario();
+  s.pallet = {{0.45, 0.0}, {0.10, 0.30}};  // just the slots
+  s.payloads.push_back(testing::payload("p2", Shape::kBox, {0.03, 0.03, 0.03}, {0, 1, 0}));
+  s.initial_ground = {"p2"};
+  EXPECT_THROW(World(s, 1), InputError);
+}
+
+TEST(World, SteppingIsDeterministicAndIndependentOfHowItIsSplit) {
+  World a(testing::mixedScenario(), 3), b(testing::mixedScenario(), 3);
+  a.step(200);
+  b.step(50);
+  b.step(150);
+  for (int i = 0; i < a.model()->nq; ++i) EXPECT_EQ(a.data()->qpos[i], b.data()->qpos[i]) << i;
+}
+
+TEST(World, EngagedGraspCarriesThePayloadWithoutAJump) {
+  World w(testing::singleScenario(), 1);
+  w.settle();
+  Vec3 top = w.preGraspPosition(0);
+  top[2] -= kApproachClearance;  // touching the payload's top face
+  auto q = testing::toolDownIk(w.model(), {top[0], top[1], top[2]}, kHomePose);
+  ASSERT_TRUE(q);
+  w.teleportArm(*q);
+  w.step(50);
+  const Vec3 before = w.payloadExtent(0).centre;
+  const Vec3 ee_before = w.eePosition();
+  w.engageGrasp(0);
+  EXPECT_EQ(w.held(), 0);
+  w.step(5);
+  EXPECT_LT(distance(w.payloadExtent(0).centre, before), 0.002);
+  // Lift 10 cm: the payload comes along, at the same offset from the tool.
+  auto lifted = testing::toolDownIk(w.model(), {top[0], top[1], top[2] + 0.10}, *q);
+  ASSERT_TRUE(lifted);
+  w.setArmTarget(*lifted);
+  w.step(1000);
+  const Vec3 after = w.payloadExtent(0).centre, ee_after = w.eePosition();
+  EXPECT_NEAR(after[2] - before[2], 0.10, 0.005);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(after[k] - ee_after[k], before[k] - ee_before[k], 0.003);
+  w.releaseGrasp();
+  EXPECT_EQ(w.held(), State::kNone);
+  w.step(500);
+  EXPECT_LT(w.payloadExtent(0).centre[2], before[2] + 0.002);  // fell back down
+}
+
+}  // namespace
+}  // namespace pegaso::sim
