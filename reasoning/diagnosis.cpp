@@ -192,7 +192,7 @@ Diagnosis diagnose(const Domain& d, const FailureModel& m, const Belief& b, cons
         if (!moved[x]) settled[t].push_back(x);
     }
   }
-  auto viable = [&](const State& s, size_t depth) {
+  auto viable = [&](const auto& s, size_t depth) {
     for (int x : settled[depth])
       if (!matcher.allowsSupport(x, s.support(x))) return false;
     return true;
@@ -207,7 +207,7 @@ Diagnosis diagnose(const Domain& d, const FailureModel& m, const Belief& b, cons
   std::vector<Transitions> moves(n);
   std::vector<double> mass, next_mass;
   std::vector<Entry> worlds;
-  layer.reset(b.worlds[0].first);
+  layer.reset(b.worlds[0].first, static_cast<int>(b.worlds.size()));
   for (int w = 0; w < static_cast<int>(b.worlds.size()); ++w) {
     if (!(b.worlds[w].second > 0) || !viable(b.worlds[w].first, 0)) continue;
     const int node = layer.intern(b.worlds[w].first);
@@ -236,12 +236,10 @@ Diagnosis diagnose(const Domain& d, const FailureModel& m, const Belief& b, cons
           {o.p, to, static_cast<int16_t>(j), !o.success, o.exogenous.type != ExogenousType::kNone});
       mv.offsets[from + 1] = static_cast<int>(mv.branches.size());
     };
-    next.reset(layer.shape());
-    next.reserve(layer.size());
     const bool last = t + 1 == n;
-    forEachBranch(d, m, layer, plan[t], [&](int from, int j, const Outcome& o, const State& s) {
-      if (last ? matcher.matches(s) : viable(s, t + 1)) record(from, j, o, next.intern(s));
-    });
+    expandLayer(
+        d, m, layer, plan[t], &next,
+        [&](const PackedState& s) { return last ? matcher.matches(s) : viable(s, t + 1); }, record);
     if (last) agrees.assign(next.size(), 1);
     for (size_t i = 0; i + 1 < mv.offsets.size(); ++i)
       mv.offsets[i + 1] = std::max(mv.offsets[i + 1], mv.offsets[i]);

@@ -1,6 +1,7 @@
 #include "reasoning/failure_model.h"
 
 #include <algorithm>
+#include <cstdint>
 
 #include "reasoning/error.h"
 
@@ -16,17 +17,20 @@ void checkProbability(double p, const std::string& what) {
     throw InputError("model: " + what + " = " + std::to_string(p) + " is not in [0, 1]");
 }
 
+// shift(x, l) needs x on a landmark or a payload (domain.md).
+bool shiftable(const Domain& d, const State& s, PlaceId x) {
+  return d.isLandmark(s.support(x)) || d.isPayload(s.support(x));
+}
+
 // The exogenous row possible after a genuine failure of a in s (domain.md).
 bool rowPossible(const Domain& d, const State& s, const Action& a, const Exogenous& e) {
   switch (a.type) {
     case ActionType::kGoTo:
       return e.type == ExogenousType::kSlip;
     case ActionType::kGrasp: {
-      PlaceId under = s.support(a.x);
-      bool supported = d.isLandmark(under) || d.isPayload(under);
-      if (e.type == ExogenousType::kFall) return e.x == a.x && under != d.ground();
+      if (e.type == ExogenousType::kFall) return e.x == a.x && s.support(a.x) != d.ground();
       if (e.type == ExogenousType::kShift)
-        return e.x == a.x && supported && d.isLandmark(e.y) && s.clear(e.y);
+        return e.x == a.x && shiftable(d, s, a.x) && d.isLandmark(e.y) && s.clear(e.y);
       return false;
     }
     case ActionType::kMoveTo:
@@ -103,11 +107,17 @@ void FailureModel::outcomes(const Domain& d, const State& s, const Action& a,
       break;
     case ActionType::kGrasp: {
       if (rowPossible(d, s, a, Exogenous::fall(a.x))) add(Exogenous::fall(a.x), fall_grasp_);
+      if (!shiftable(d, s, a.x)) break;
+      // The clear landmarks (rowPossible's s.clear(l)), from one pass over
+      // the supports: places number below 128.
+      uint64_t occupied[2] = {0, 0};
+      for (int z = 0; z < s.numPayloads(); ++z)
+        if (s.support(z) >= 0) occupied[s.support(z) >> 6] |= uint64_t{1} << (s.support(z) & 63);
+      auto isClear = [&](PlaceId l) { return !((occupied[l >> 6] >> (l & 63)) & 1); };
       int clear = 0;
-      for (PlaceId l : landmarks_by_name_) clear += rowPossible(d, s, a, Exogenous::shift(a.x, l));
+      for (PlaceId l : landmarks_by_name_) clear += isClear(l);
       for (PlaceId l : landmarks_by_name_)
-        if (rowPossible(d, s, a, Exogenous::shift(a.x, l)))
-          add(Exogenous::shift(a.x, l), shift_grasp_ / clear);
+        if (isClear(l)) add(Exogenous::shift(a.x, l), shift_grasp_ / clear);
       break;
     }
     case ActionType::kMoveTo:

@@ -143,18 +143,6 @@ PerceptMatcher::PerceptMatcher(const Domain& d, const Percepts& ps) {
   }
 }
 
-bool PerceptMatcher::matches(const State& s) const {
-  if (never_ || !has(holding_, s.holding() + 1) || !has(ee_, s.ee())) return false;
-  Mask occupied{};
-  for (int x = 0; x < s.numPayloads(); ++x) {
-    const int y = s.support(x);
-    if (!has(support_[x], y + 1)) return false;
-    if (y >= 0) add(occupied, y);
-  }
-  return (clear_[0] & occupied[0]) == 0 && (clear_[1] & occupied[1]) == 0 &&
-         (occupied_[0] & ~occupied[0]) == 0 && (occupied_[1] & ~occupied[1]) == 0;
-}
-
 Percepts mistaken(const Domain& d, const State& s, const Percepts& ps) {
   Percepts out;
   for (auto& p : ps)

@@ -55,7 +55,9 @@ bool consistent(const Domain& d, const State& s, const Percepts& ps);
 class PerceptMatcher {
  public:
   PerceptMatcher(const Domain& d, const Percepts& ps);
-  bool matches(const State& s) const;
+  // S: a State, or any type with its support, holding, ee and numPayloads.
+  template <class S>
+  bool matches(const S& s) const;
   // Whether the percepts allow payload x on support y (kHeld: held).
   bool allowsSupport(int x, PlaceId y) const { return has(support_[x], y + 1); }
 
@@ -69,6 +71,19 @@ class PerceptMatcher {
   Mask holding_, ee_;          // allowed holding() + 1, allowed ee()
   Mask clear_{}, occupied_{};  // places that must be clear, must hold a payload
 };
+
+template <class S>
+bool PerceptMatcher::matches(const S& s) const {
+  if (never_ || !has(holding_, s.holding() + 1) || !has(ee_, s.ee())) return false;
+  Mask occupied{};
+  for (int x = 0; x < s.numPayloads(); ++x) {
+    const int y = s.support(x);
+    if (!has(support_[x], y + 1)) return false;
+    if (y >= 0) add(occupied, y);
+  }
+  return (clear_[0] & occupied[0]) == 0 && (clear_[1] & occupied[1]) == 0 &&
+         (occupied_[0] & ~occupied[0]) == 0 && (occupied_[1] & ~occupied[1]) == 0;
+}
 
 // The known percepts that contradict s: Mistaken(p) against a believed state.
 Percepts mistaken(const Domain& d, const State& s, const Percepts& ps);

@@ -22,18 +22,16 @@ uint64_t hashWords(const uint64_t* w, int n) {
 
 }  // namespace
 
-void StateLayer::reset(const State& shape) {
-  const int width = (shape.packedSize() + 7) / 8;
-  if (width != width_ || table_.empty()) {
-    width_ = width;
-    table_.assign(64, 0);
-    key_.assign(width_, 0);
-  } else {
-    std::fill(table_.begin(), table_.end(), 0);
-  }
+void StateLayer::reset(const State& shape, int expected) {
+  width_ = (shape.packedSize() + 7) / 8;
+  key_.assign(width_, 0);
   shape_ = shape;
   size_ = 0;
   words_.clear();
+  words_.reserve(static_cast<size_t>(expected) * width_);
+  size_t slots = 64;
+  while (slots < 2 * static_cast<size_t>(expected)) slots *= 2;
+  table_.assign(slots, 0);
 }
 
 State StateLayer::state(int i) const {
@@ -63,13 +61,6 @@ int StateLayer::internPacked(const uint64_t* key) {
   words_.insert(words_.end(), key, key + width_);
   if (2 * static_cast<size_t>(++size_) > table_.size()) rehash(table_.size() * 2);
   return size_ - 1;
-}
-
-void StateLayer::reserve(int n) {
-  words_.reserve(static_cast<size_t>(n) * width_);
-  size_t slots = table_.size();
-  while (slots < 2 * static_cast<size_t>(n)) slots *= 2;
-  if (slots != table_.size()) rehash(slots);
 }
 
 void StateLayer::rehash(size_t slots) {

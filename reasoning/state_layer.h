@@ -20,7 +20,7 @@ class StateLayer {
  public:
   StateLayer() = default;
   // An empty layer for states shaped like `shape` (same domain).
-  explicit StateLayer(const State& shape) { reset(shape); }
+  explicit StateLayer(const State& shape) { reset(shape, 0); }
 
   // The index of s in this layer, adding it when it is new.
   int intern(const State& s);
@@ -36,10 +36,9 @@ class StateLayer {
   }
   State state(int i) const;
   const State& shape() const { return shape_; }
-  // Empties the layer for states shaped like `shape`, keeping its memory.
-  void reset(const State& shape);
-  // Makes room for n states without growing.
-  void reserve(int n);
+  // Empties the layer for states shaped like `shape`, with room for about
+  // `expected` states before it grows; keeps its memory.
+  void reset(const State& shape, int expected);
 
  private:
   void rehash(size_t slots);
@@ -63,13 +62,14 @@ struct PackedState {
   void setOn(int x, PlaceId y) { bytes[x] = static_cast<int8_t>(y); }
   void setHolding(int x) { bytes[payloads] = static_cast<int8_t>(x); }
   void setEE(PlaceId y) { bytes[payloads + 1] = static_cast<int8_t>(y); }
+  int numPayloads() const { return payloads; }
 };
 
 // Layer 0: the worlds of the belief with P(W) > 0 (the belief must have a
 // world). Calls onWorld(world index, node index) for each.
 template <class F>
 void initialLayer(const Belief& b, StateLayer* layer, F&& onWorld) {
-  layer->reset(b.worlds.at(0).first);
+  layer->reset(b.worlds.at(0).first, static_cast<int>(b.worlds.size()));
   for (int w = 0; w < static_cast<int>(b.worlds.size()); ++w)
     if (b.worlds[w].second > 0) onWorld(w, layer->intern(b.worlds[w].first));
 }
@@ -100,15 +100,16 @@ void forEachBranch(const Domain& d, const FailureModel& m, const StateLayer& fro
 }
 
 // The next layer (*to, emptied first) after executing a from every state of
-// `from`: onBranch(from node, outcome index, outcome, to node) for every
+// `from`, keeping the successors for which keep(PackedState) holds:
+// onBranch(from node, outcome index, outcome, to node) for every kept
 // branch, in the order of forEachBranch. Successors are computed on the
 // packed form, without building a State each.
-template <class F>
+template <class Keep, class F>
 void expandLayer(const Domain& d, const FailureModel& m, const StateLayer& from, const Action& a,
-                 StateLayer* to, F&& onBranch) {
-  to->reset(from.shape());
+                 StateLayer* to, Keep&& keep, F&& onBranch) {
+  // Layers grow by less than twice per step on the plans of the benchmarks.
+  to->reset(from.shape(), 2 * from.size());
   if (from.size() == 0) return;
-  to->reserve(from.size());
   std::vector<Outcome> outs;
   State current = from.shape();
   const int width = from.width();
@@ -123,9 +124,18 @@ void expandLayer(const Domain& d, const FailureModel& m, const StateLayer& from,
       std::copy(parent, parent + width, key.begin());
       if (o.success) progressEffect(d, packed, a);
       exogenousEffect(d, packed, o.exogenous);
-      onBranch(i, j, o, to->internPacked(key.data()));
+      if (keep(static_cast<const PackedState&>(packed)))
+        onBranch(i, j, o, to->internPacked(key.data()));
     }
   }
+}
+
+// The same, keeping every successor.
+template <class F>
+void expandLayer(const Domain& d, const FailureModel& m, const StateLayer& from, const Action& a,
+                 StateLayer* to, F&& onBranch) {
+  expandLayer(
+      d, m, from, a, to, [](const PackedState&) { return true; }, onBranch);
 }
 
 }  // namespace pegaso

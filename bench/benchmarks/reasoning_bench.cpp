@@ -5,6 +5,7 @@
 // distinct final states.
 #include <benchmark/benchmark.h>
 
+#include "bench/scenario_yaml.h"
 #include "reasoning/diagnosis.h"
 #include "reasoning/expected_probability.h"
 #include "tests/reasoning/leaf_oracle.h"
@@ -13,19 +14,12 @@ namespace pegaso {
 namespace {
 
 // scenarios/large.yaml: l1: [p1, p2, p3], l2: [p4, p5, p6], l3: [p7, p8];
-// goal l4: [p1, p5, p3, p7], l5: [p2, p6, p4, p8].
+// goal l4: [p1, p5, p3, p7], l5: [p2, p6, p4, p8]; its model.
 struct Large {
-  Domain d{{"p1", "p2", "p3", "p4", "p5", "p6", "p7", "p8"}, {"l1", "l2", "l3", "l4", "l5", "l6"}};
-  State s0 = State::fromTowers(
-      d, Towers{{{"l1", {"p1", "p2", "p3"}}, {"l2", {"p4", "p5", "p6"}}, {"l3", {"p7", "p8"}}},
-                {},
-                "",
-                "l0"});
-  FailureModel m = FailureModel::fromSpec(d, [] {
-    ModelSpec spec;
-    spec.grasp.per_object = {{"p7", 0.85}, {"p8", 0.85}};
-    return spec;
-  }());
+  Scenario scenario = loadScenario(PEGASO_SOURCE_DIR "/scenarios/large.yaml");
+  Domain d = Domain::fromScenario(scenario);
+  State s0 = State::initial(d, scenario);
+  FailureModel m = FailureModel::fromSpec(d, scenario.model);
 
   // n/4 tasks goTo(x); grasp(x); moveTo(x, y); goTo(l0) towards the goal:
   // park p3 on l6, found both towers, then build on them.

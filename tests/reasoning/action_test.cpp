@@ -9,23 +9,18 @@
 namespace pegaso {
 namespace {
 
-using fixtures::id;
 using fixtures::state;
 
-class ActionTest : public ::testing::Test {
+class ActionTest : public fixtures::ThreeByThree {
  protected:
-  Domain d = fixtures::threeByThree();
-  // l1: p1 under p2; p3 on ground; the arm at l0.
-  State s = state(d, {{{"l1", {"p1", "p2"}}}, {"p3"}, "", "l0"});
-  PlaceId p1 = id(d, "p1"), p2 = id(d, "p2"), p3 = id(d, "p3");
-  PlaceId l1 = id(d, "l1"), l2 = id(d, "l2");
+  State s = stacked();
 };
 
 TEST_F(ActionTest, PlansPrintAsTheyParse) {
   Plan p = parsePlan(d, "goTo(p1); grasp(p1); moveTo(p1,l3); goTo(l0)");
   ASSERT_EQ(p.size(), 4u);
   EXPECT_EQ(p[0], Action::goTo(p1));
-  EXPECT_EQ(p[2], Action::moveTo(p1, id(d, "l3")));
+  EXPECT_EQ(p[2], Action::moveTo(p1, l3));
   EXPECT_EQ(toString(d, p), "goTo(p1); grasp(p1); moveTo(p1,l3); goTo(l0)");
   EXPECT_EQ(parsePlan(d, "  goTo( p2 ) ;grasp(p2 ) ; moveTo(p2 , p3)"),
             (Plan{Action::goTo(p2), Action::grasp(p2), Action::moveTo(p2, p3)}));
@@ -58,7 +53,7 @@ TEST_F(ActionTest, GoToNeedsAnEmptyHand) {
   EXPECT_TRUE(poss(d, s, Action::goTo(p2)));
   EXPECT_TRUE(poss(d, s, Action::goTo(l2)));
   EXPECT_TRUE(poss(d, s, Action::goTo(d.l0())));
-  State held = state(d, {{{"l1", {"p1"}}}, {"p3"}, "p2", "p2"});
+  State held = holdingP2();
   EXPECT_FALSE(poss(d, held, Action::goTo(l2)));
   EXPECT_FALSE(poss(d, s, Action::goTo(d.ground())));
 }
@@ -71,7 +66,7 @@ TEST_F(ActionTest, GraspNeedsTheEndEffectorAtAClearPayloadAndAnEmptyHand) {
   EXPECT_FALSE(poss(d, at_p1, Action::grasp(p1)));  // p2 is on p1
   State at_p3 = progress(d, s, Action::goTo(p3));
   EXPECT_TRUE(poss(d, at_p3, Action::grasp(p3)));  // a payload on ground can be grasped
-  State held = state(d, {{{"l1", {"p1"}}}, {"p3"}, "p2", "p2"});
+  State held = holdingP2();
   held.setEE(p3);
   EXPECT_FALSE(poss(d, held, Action::grasp(p3)));  // the hand is full
   State at_l1 = progress(d, s, Action::goTo(l1));
@@ -79,7 +74,7 @@ TEST_F(ActionTest, GraspNeedsTheEndEffectorAtAClearPayloadAndAnEmptyHand) {
 }
 
 TEST_F(ActionTest, MoveToNeedsTheHeldPayloadAndAClearLandmarkOrPalletPayload) {
-  State held = state(d, {{{"l1", {"p1"}}}, {"p3"}, "p2", "p2"});
+  State held = holdingP2();
   EXPECT_TRUE(poss(d, held, Action::moveTo(p2, l2)));
   EXPECT_TRUE(poss(d, held, Action::moveTo(p2, p1)));   // p1 is on the pallet and clear
   EXPECT_FALSE(poss(d, held, Action::moveTo(p2, p3)));  // p3 lies on ground

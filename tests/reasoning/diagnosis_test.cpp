@@ -11,9 +11,9 @@ namespace pegaso {
 namespace {
 
 using fixtures::id;
+using fixtures::kNo;
+using fixtures::kYes;
 using fixtures::state;
-constexpr PerceptValue kYes = PerceptValue::kTrue;
-constexpr PerceptValue kNo = PerceptValue::kFalse;
 
 std::string history(const Domain& d, const Diagnosis& g) { return toString(d, g.best.event); }
 
@@ -24,21 +24,29 @@ TEST(Preference, Names) {
   EXPECT_THROW(parsePreference("MAP"), InputError);
 }
 
+// One payload and two landmarks under a model of the test's own.
+struct OnePayload {
+  Domain d{{"p1"}, {"l1", "l2"}};
+  Diagnosis run(const ModelSpec& spec, const Towers& start, const char* plan, const Percepts& seen,
+                int k = 0) const {
+    return diagnose(d, FailureModel::fromSpec(d, spec), Belief::known(state(d, start)),
+                    parsePlan(d, plan), seen, Preference::kMap, k);
+  }
+};
+
 // goTo succeeds with 0.25 and never slips: <1,goTo(l1)>; <0,goTo(l1)> and
 // <0,goTo(l1)>; <1,goTo(l1)> both end at l1 with P = 0.25 * 0.75 = 0.1875,
 // one failure and no exogenous action each; both successes (0.0625) are
 // less probable. The first differing step decides: success first.
 TEST(TieOrder, SuccessBeforeFailure) {
-  Domain d({"p1"}, {"l1", "l2"});
+  OnePayload w;
   ModelSpec spec;
   spec.goTo.p = 0.25;
   spec.slip_after_goTo = 0;
-  FailureModel m = FailureModel::fromSpec(d, spec);
-  State s0 = state(d, {{{"l1", {"p1"}}}, {}, "", "l0"});
-  Plan plan = parsePlan(d, "goTo(l1); goTo(l1)");
-  Diagnosis g = diagnose(d, m, Belief::known(s0), plan, {Percept::isEEAt(id(d, "l1"), kYes)});
+  Diagnosis g = w.run(spec, {{{"l1", {"p1"}}}, {}, "", "l0"}, "goTo(l1); goTo(l1)",
+                      {Percept::isEEAt(id(w.d, "l1"), kYes)});
   ASSERT_TRUE(g.consistent);
-  EXPECT_EQ(history(d, g), "<1,goTo(l1)>; <0,goTo(l1)>");
+  EXPECT_EQ(history(w.d, g), "<1,goTo(l1)>; <0,goTo(l1)>");
   EXPECT_DOUBLE_EQ(g.best.probability, 0.1875);
   EXPECT_DOUBLE_EQ(g.evidence, 0.1875 * 2 + 0.0625);
 }
@@ -47,14 +55,13 @@ TEST(TieOrder, SuccessBeforeFailure) {
 // and <0,goTo(l1)>; <0,goTo(l2)>; slip both lose the end effector with
 // P = 0.25, one exogenous action and two failures. "none" comes before slip.
 TEST(TieOrder, NoneBeforeAnExogenousAction) {
-  Domain d({"p1"}, {"l1", "l2"});
+  OnePayload w;
   ModelSpec spec;
   spec.goTo.p = 0;
   spec.slip_after_goTo = 0.5;
-  FailureModel m = FailureModel::fromSpec(d, spec);
-  State s0 = state(d, {{{"l1", {"p1"}}}, {}, "", "l0"});
-  Plan plan = parsePlan(d, "goTo(l1); goTo(l2)");
-  Diagnosis g = diagnose(d, m, Belief::known(s0), plan, {Percept::isEEAt(d.lost(), kYes)}, {}, 2);
+  Diagnosis g = w.run(spec, {{{"l1", {"p1"}}}, {}, "", "l0"}, "goTo(l1); goTo(l2)",
+                      {Percept::isEEAt(w.d.lost(), kYes)}, 2);
+  const Domain& d = w.d;
   EXPECT_EQ(history(d, g), "<0,goTo(l1)>; <0,goTo(l2)>; slip");
   // Alternatives in the order of map: the other single slip, then the double one.
   ASSERT_EQ(g.alternatives.size(), 2u);
@@ -65,13 +72,12 @@ TEST(TieOrder, NoneBeforeAnExogenousAction) {
 // A failed moveTo that slips or drops its payload with equal mass: seeing
 // only that the end effector is lost, slip comes before fall.
 TEST(TieOrder, SlipBeforeFall) {
-  Domain d({"p1"}, {"l1", "l2"});
+  OnePayload w;
   ModelSpec spec;
   spec.slip_after_moveTo = spec.fall_after_moveTo = 0.3;
-  FailureModel m = FailureModel::fromSpec(d, spec);
-  State s0 = state(d, {{{"l1", {}}}, {}, "p1", "p1"});
-  Plan plan = parsePlan(d, "moveTo(p1,l2)");
-  Diagnosis g = diagnose(d, m, Belief::known(s0), plan, {Percept::isEEAt(d.lost(), kYes)}, {}, 1);
+  Diagnosis g = w.run(spec, {{{"l1", {}}}, {}, "p1", "p1"}, "moveTo(p1,l2)",
+                      {Percept::isEEAt(w.d.lost(), kYes)}, 1);
+  const Domain& d = w.d;
   EXPECT_EQ(history(d, g), "<0,moveTo(p1,l2)>; slip");
   ASSERT_EQ(g.alternatives.size(), 1u);
   EXPECT_EQ(toString(d, g.alternatives[0].event), "<0,moveTo(p1,l2)>; fall(p1)");
@@ -94,12 +100,9 @@ TEST(TieOrder, ShiftArgumentsByName) {
   EXPECT_EQ(g.state, state(d, {{{"l10", {"p1"}}}, {}, "", "lost"}));
 }
 
-class DiagnosisTest : public ::testing::Test {
+class DiagnosisTest : public fixtures::ThreeByThree {
  protected:
-  Domain d = fixtures::threeByThree();
-  FailureModel m = fixtures::defaults(d);
-  PlaceId p1 = id(d, "p1"), p2 = id(d, "p2"), l2 = id(d, "l2");
-  State s0 = state(d, {{{"l1", {"p1", "p2"}}}, {"p3"}, "", "l0"});
+  State s0 = stacked();
   Plan plan = parsePlan(d, "goTo(p2); grasp(p2); moveTo(p2,l2); goTo(l0)");
 };
 

@@ -9,16 +9,11 @@
 namespace pegaso {
 namespace {
 
-using fixtures::id;
 using fixtures::state;
 
-class EventTest : public ::testing::Test {
+class EventTest : public fixtures::ThreeByThree {
  protected:
-  Domain d = fixtures::threeByThree();
-  PlaceId p1 = id(d, "p1"), p2 = id(d, "p2"), p3 = id(d, "p3");
-  PlaceId l2 = id(d, "l2"), l3 = id(d, "l3");
-  // p2 held at p2 over l1: p1; p3 on ground.
-  State holding = state(d, {{{"l1", {"p1"}}}, {"p3"}, "p2", "p2"});
+  State holding = holdingP2();
 };
 
 TEST_F(EventTest, SlipLosesTheEndEffectorAndKeepsWhatIsHeld) {
@@ -35,7 +30,7 @@ TEST_F(EventTest, FallPutsThePayloadOnGroundAndLosesAnEndEffectorAtIt) {
   EXPECT_EQ(s, state(d, {{{"l1", {"p1"}}}, {"p3", "p2"}, "", "lost"}));
   EXPECT_TRUE(s.badPosition(d, p2));
   // The end effector elsewhere stays where it is.
-  State t = state(d, {{{"l1", {"p1", "p2"}}}, {"p3"}, "", "l2"});
+  State t = stacked("l2");
   applyExogenous(d, t, Exogenous::fall(p2));
   EXPECT_EQ(t.ee(), l2);
   EXPECT_EQ(t.support(p2), d.ground());
@@ -43,10 +38,10 @@ TEST_F(EventTest, FallPutsThePayloadOnGroundAndLosesAnEndEffectorAtIt) {
 }
 
 TEST_F(EventTest, ShiftPutsThePayloadOnTheLandmark) {
-  State s = state(d, {{{"l1", {"p1", "p2"}}}, {"p3"}, "", "p2"});
+  State s = stacked("p2");
   applyExogenous(d, s, Exogenous::shift(p2, l3));
   EXPECT_EQ(s, state(d, {{{"l1", {"p1"}}, {"l3", {"p2"}}}, {"p3"}, "", "lost"}));
-  State t = state(d, {{{"l1", {"p1", "p2"}}}, {"p3"}, "", "l0"});
+  State t = stacked();
   applyExogenous(d, t, Exogenous::shift(p2, l3));
   EXPECT_EQ(t.ee(), d.l0());
 }
@@ -79,7 +74,7 @@ TEST_F(EventTest, TransDropsTheFailedControlSteps) {
   EXPECT_EQ(toString(d, trans(e)), "<1,goTo(p2)>; fall(p2); <1,goTo(l0)>");
   EXPECT_EQ(exogenousCount(e), 1);
   EXPECT_EQ(failureCount(e), 2);
-  State s0 = state(d, {{{"l1", {"p1", "p2"}}}, {"p3"}, "", "l0"});
+  State s0 = stacked();
   State end = state(d, {{{"l1", {"p1"}}}, {"p3", "p2"}, "", "l0"});
   EXPECT_EQ(stateAfter(d, s0, e), end);
   Situation sit = explainedSituation(s0, e);

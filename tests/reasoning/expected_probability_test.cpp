@@ -9,15 +9,11 @@
 namespace pegaso {
 namespace {
 
-using fixtures::id;
 using fixtures::state;
 
-class ExpectedProbabilityTest : public ::testing::Test {
+class ExpectedProbabilityTest : public fixtures::ThreeByThree {
  protected:
-  Domain d = fixtures::threeByThree();
-  FailureModel m = fixtures::defaults(d);
-  PlaceId p1 = id(d, "p1"), p2 = id(d, "p2"), l2 = id(d, "l2");
-  State s0 = state(d, {{{"l1", {"p1", "p2"}}}, {"p3"}, "", "l0"});
+  State s0 = stacked();
   Plan unstack = parsePlan(d, "goTo(p2); grasp(p2); moveTo(p2,l2); goTo(l0)");
 };
 
@@ -37,7 +33,7 @@ TEST_F(ExpectedProbabilityTest, TheDefaultGoalIsOnAndHoldingNotTheEndEffector) {
   EXPECT_TRUE(goal(ideal));
   EXPECT_TRUE(goal(lost));
   EXPECT_FALSE(goal(s0));
-  State held = state(d, {{{"l1", {"p1"}}}, {"p3"}, "p2", "p2"});
+  State held = holdingP2();
   EXPECT_TRUE(idealGoal(d, held)(held));
   State dropped = held;
   dropped.setOn(p2, d.ground());

@@ -15,14 +15,9 @@ namespace {
 using fixtures::id;
 using fixtures::state;
 
-class FailureModelTest : public ::testing::Test {
+class FailureModelTest : public fixtures::ThreeByThree {
  protected:
-  Domain d = fixtures::threeByThree();
-  FailureModel m = fixtures::defaults(d);
-  PlaceId p1 = id(d, "p1"), p2 = id(d, "p2"), p3 = id(d, "p3");
-  PlaceId l1 = id(d, "l1"), l2 = id(d, "l2"), l3 = id(d, "l3");
-  // l1: p1 under p2, the arm at p2; p3 on ground.
-  State at_p2 = state(d, {{{"l1", {"p1", "p2"}}}, {"p3"}, "", "p2"});
+  State at_p2 = stacked("p2");
 
   // The outcomes as "v/exogenous=p" strings, in their order.
   std::vector<std::string> describe(const State& s, const Action& a) {
@@ -54,7 +49,7 @@ TEST_F(FailureModelTest, SuccessPerActionTypeAndObject) {
 }
 
 TEST_F(FailureModelTest, FailedGoToMaySlip) {
-  State s = state(d, {{{"l1", {"p1", "p2"}}}, {"p3"}, "", "l0"});
+  State s = stacked();
   EXPECT_EQ(describe(s, Action::goTo(p2)),
             (std::vector<std::string>{"1/none=0.950000", "0/none=0.035000", "0/slip=0.015000"}));
 }
@@ -67,7 +62,7 @@ TEST_F(FailureModelTest, FailedGraspMayDropOrShiftThePayload) {
 }
 
 TEST_F(FailureModelTest, NoFallOrShiftForAPayloadOnGround) {
-  State at_p3 = state(d, {{{"l1", {"p1", "p2"}}}, {"p3"}, "", "p3"});
+  State at_p3 = stacked("p3");
   EXPECT_EQ(describe(at_p3, Action::grasp(p3)),
             (std::vector<std::string>{"1/none=0.900000", "0/none=0.100000"}));
 }
@@ -84,20 +79,20 @@ TEST_F(FailureModelTest, ShiftMassGoesToNoneWithoutAClearLandmark) {
 }
 
 TEST_F(FailureModelTest, FailedMoveToMaySlipOrDrop) {
-  State held = state(d, {{{"l1", {"p1"}}}, {"p3"}, "p2", "p2"});
+  State held = holdingP2();
   EXPECT_EQ(describe(held, Action::moveTo(p2, l3)),
             (std::vector<std::string>{"1/none=0.900000", "0/none=0.040000", "0/slip=0.020000",
                                       "0/fall(p2)=0.040000"}));
 }
 
 TEST_F(FailureModelTest, AnImpossibleActionIsAForcedFailureWithNoExogenousAction) {
-  State s = state(d, {{{"l1", {"p1", "p2"}}}, {"p3"}, "", "l0"});
+  State s = stacked();
   EXPECT_EQ(describe(s, Action::grasp(p2)), (std::vector<std::string>{"0!/none=1.000000"}));
   EXPECT_EQ(describe(s, Action::moveTo(p2, l2)), (std::vector<std::string>{"0!/none=1.000000"}));
 }
 
 TEST_F(FailureModelTest, ProbabilityAxioms) {
-  State held = state(d, {{{"l1", {"p1"}}}, {"p3"}, "p2", "p2"});
+  State held = holdingP2();
   for (auto& [s, a] : std::vector<std::pair<State, Action>>{{at_p2, Action::grasp(p2)},
                                                             {at_p2, Action::goTo(l3)},
                                                             {held, Action::moveTo(p2, p1)},
@@ -159,7 +154,7 @@ TEST_F(FailureModelTest, CouldFollowsPossAndTheRows) {
 }
 
 TEST_F(FailureModelTest, LeafProbabilityMultipliesTheSteps) {
-  State s0 = state(d, {{{"l1", {"p1", "p2"}}}, {"p3"}, "", "l0"});
+  State s0 = stacked();
   Event e = parseEvent(d, "<1,goTo(p2)>; <0,grasp(p2)>; fall(p2); <0,moveTo(p2,l2)>; <1,goTo(l0)>");
   EXPECT_NEAR(leafProbability(d, m, s0, e), 0.95 * 0.1 * 0.6 * 1.0 * 0.95, 1e-15);
   // A failure with no exogenous action takes the "none" mass.

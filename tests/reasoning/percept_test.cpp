@@ -10,18 +10,14 @@
 namespace pegaso {
 namespace {
 
-using fixtures::id;
+using fixtures::kNo;
+using fixtures::kUnknown;
+using fixtures::kYes;
 using fixtures::state;
-constexpr PerceptValue kYes = PerceptValue::kTrue;
-constexpr PerceptValue kNo = PerceptValue::kFalse;
-constexpr PerceptValue kUnknown = PerceptValue::kUnknown;
 
-class PerceptTest : public ::testing::Test {
+class PerceptTest : public fixtures::ThreeByThree {
  protected:
-  Domain d = fixtures::threeByThree();
-  PlaceId p1 = id(d, "p1"), p2 = id(d, "p2"), p3 = id(d, "p3");
-  PlaceId l1 = id(d, "l1"), l2 = id(d, "l2");
-  State s = state(d, {{{"l1", {"p1", "p2"}}}, {"p3"}, "", "l2"});
+  State s = stacked("l2");
 };
 
 TEST_F(PerceptTest, AtomsPrintAndParse) {
