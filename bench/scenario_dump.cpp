@@ -2,6 +2,8 @@
 // spec/scenario.md, numbers in their shortest exact form.
 #include <yaml-cpp/yaml.h>
 
+#include <stdexcept>
+
 #include "bench/scenario_field.h"
 #include "bench/scenario_yaml.h"
 
@@ -172,6 +174,7 @@ std::string dumpScenarioYaml(const Scenario& s) {
     out << YAML::Key << "injection" << YAML::Value << "model";
   settings(out, s);
   out << YAML::EndMap;
+  if (!out.good()) throw std::logic_error("dumpScenarioYaml: " + out.GetLastError());
   return std::string(out.c_str()) + "\n";
 }
 

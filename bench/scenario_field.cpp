@@ -1,9 +1,13 @@
 #include "bench/scenario_field.h"
 
+#include <yaml-cpp/eventhandler.h>
+
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <sstream>
 
 #include "reasoning/error.h"
 
@@ -15,6 +19,41 @@ std::string joinNames(const std::vector<const char*>& names) {
   for (const char* n : names) s.append(s.empty() ? "" : ", ").append(n);
   return s;
 }
+
+int countLines(const std::string& text) {
+  int n = 1;
+  for (size_t i = 0; i + 1 < text.size(); ++i) n += text[i] == '\n';
+  return n;
+}
+
+// The first line that is neither blank nor a comment, or 0.
+int firstContentLine(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    size_t i = line.find_first_not_of(" \t\r");
+    if (i != std::string::npos && line[i] != '#') return n;
+  }
+  return 0;
+}
+
+// Records where each document starts (1-based lines).
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<int> lines;
+  void OnDocumentStart(const YAML::Mark& m) override { lines.push_back(m.line + 1); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
 
 }  // namespace
 
@@ -176,6 +215,36 @@ std::string Field::oneOf(const std::vector<const char*>& choices) const {
   for (const char* c : choices)
     if (node_.Scalar() == c) return c;
   fail("\"" + node_.Scalar() + "\" is not one of " + joinNames(choices));
+}
+
+// The one document of `yaml`. yaml-cpp's LoadAll can loop forever (a stray
+// ',' before the first key yields endless empty documents), so documents
+// are counted here with a bound and only the first is built.
+YAML::Node loadOneDocument(const std::string& yaml, const std::string& name) {
+  YAML::Node root;
+  std::vector<int> starts;
+  try {
+    std::istringstream in(yaml);
+    YAML::Parser parser(in);
+    DocumentStarts events;
+    for (int i = 0; i < 2 && parser.HandleNextDocument(events); ++i) {
+    }
+    starts = events.lines;
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    // The parser may point one line past the end on an unclosed bracket.
+    int line = std::min(e.mark.line >= 0 ? e.mark.line + 1 : 1, countLines(yaml));
+    throw InputError("YAML syntax: " + e.msg, name, line);
+  }
+  int content = firstContentLine(yaml);
+  if (content == 0)
+    throw InputError("the file is empty; a scenario needs world, initial, goal", name, 1);
+  if (!root.IsMap())
+    throw InputError("a scenario is a YAML mapping with at least world, initial and goal", name,
+                     root.IsNull() ? content : lineOf(root, content));
+  if (starts.size() > 1)
+    throw InputError("a scenario is one YAML document; a second one starts here", name, starts[1]);
+  return root;
 }
 
 }  // namespace pegaso

@@ -72,6 +72,11 @@ std::string formatNumber(double v);
 // A number for a message: at most 6 significant digits.
 std::string showNumber(double v);
 
+// The one document of a scenario file's text, a mapping; throws InputError
+// (naming `file`) on a syntax error, an empty file, a document that is not
+// a mapping, or a second document.
+YAML::Node loadOneDocument(const std::string& yaml, const std::string& file);
+
 // The 1-based line of a node, or `fallback` when the node has no mark.
 int lineOf(const YAML::Node& n, int fallback);
 

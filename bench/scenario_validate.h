@@ -33,8 +33,7 @@ struct SuccessKey {
 // the offending line.
 struct ScenarioSource {
   std::string file;
-  int top_line = 1;
-  int world_line = 1, initial_line = 1, goal_line = 1, tasks_line = 1;
+  int world_line = 1, initial_line = 1;
   std::vector<int> landmark_lines;  // the line of each landmark's name
   std::vector<int> payload_lines;   // the line of each payload's name
   std::vector<WrittenTower> initial;

@@ -3,9 +3,6 @@
 #include "bench/scenario_yaml.h"
 
 #include <fstream>
-#include <map>
-#include <optional>
-#include <set>
 #include <sstream>
 
 #include "bench/scenario_field.h"
@@ -43,12 +40,9 @@ constexpr NamedColor kColors[] = {
 
 class Parser {
  public:
-  Parser(const std::filesystem::path& file) { src_.file = s_.file = file.string(); }
+  explicit Parser(const std::filesystem::path& file) { src_.file = s_.file = file.string(); }
 
   Scenario parse(const Field& root) {
-    src_.top_line = root.line();
-    if (!root.isMap())
-      root.fail("a scenario is a YAML mapping with at least world, initial and goal");
     auto top = root.entries({"name", "description", "seed", "world", "initial", "goal", "tasks",
                              "model", "injection", "controller", "vision", "sim"},
                             {"world", "initial", "goal"});
@@ -59,9 +53,10 @@ class Parser {
     world(*find(top, "world"));
     initial(*find(top, "initial"));
     goal(*find(top, "goal"));
+    int tasks_line = root.line();  // where the default is implied
     if (auto* f = find(top, "tasks")) {
       s_.tasks = nonEmpty(*f);
-      src_.tasks_line = f->line();
+      tasks_line = f->line();
     }
     std::filesystem::path tasks(s_.tasks);
     s_.tasks_path =
@@ -81,7 +76,7 @@ class Parser {
     if (auto* f = find(top, "vision")) vision(*f);
     if (auto* f = find(top, "sim")) sim(*f);
     validateScenario(s_, src_);
-    validateTaskFile(s_, src_.tasks_line);
+    validateTaskFile(s_, tasks_line);
     return std::move(s_);
   }
 
@@ -183,7 +178,6 @@ class Parser {
   }
 
   void goal(const Field& f) {
-    src_.goal_line = f.line();
     auto e = f.entries({"towers", "formula"}, {});
     auto* t = find(e, "towers");
     auto* formula = find(e, "formula");
@@ -305,32 +299,14 @@ class Parser {
   ScenarioSource src_;
 };
 
-int countLines(const std::string& text) {
-  int n = 1;
-  for (size_t i = 0; i + 1 < text.size(); ++i) n += text[i] == '\n';
-  return n;
-}
-
 }  // namespace
 
 Scenario loadScenarioText(const std::string& yaml, const std::filesystem::path& file) {
   const std::string name = file.string();
-  std::vector<YAML::Node> docs;
-  try {
-    docs = YAML::LoadAll(yaml);
-  } catch (const YAML::Exception& e) {
-    // The parser may point one line past the end on an unclosed bracket.
-    int line = std::min(e.mark.line >= 0 ? e.mark.line + 1 : 1, countLines(yaml));
-    throw InputError("YAML syntax: " + e.msg, name, line);
-  }
-  if (docs.empty())
-    throw InputError("the file is empty; a scenario needs world, initial, goal", name, 1);
-  if (docs.size() > 1)
-    throw InputError("a scenario is one YAML document; a second one starts here", name,
-                     lineOf(docs[1], 1));
+  YAML::Node root = loadOneDocument(yaml, name);
   try {
     Parser parser(file);
-    return parser.parse(Field(docs[0], &name, lineOf(docs[0], 1), ""));
+    return parser.parse(Field(root, &name, lineOf(root, 1), ""));
   } catch (const YAML::Exception& e) {
     // Any yaml-cpp error the checks above did not turn into a message.
     throw InputError(e.msg, name, e.mark.line >= 0 ? e.mark.line + 1 : 1);

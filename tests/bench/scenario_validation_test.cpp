@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <ostream>
 #include <set>
 #include <string>
 #include <vector>
@@ -29,12 +30,16 @@ struct Rule {
   std::vector<std::string> words;
 };
 
+// gtest names a rule by its file in test listings.
+void PrintTo(const Rule& r, std::ostream* os) { *os << r.file; }
+
 const Rule kRules[] = {
     // YAML syntax and document shape.
     {"syntax", 8, {"YAML syntax"}},
     {"empty", 1, {"empty"}},
     {"not_a_mapping", 2, {"mapping"}},
-    {"two_documents", 33, {"one YAML document"}},
+    {"two_documents", 32, {"one YAML document"}},
+    {"stray_comma", 2, {"mapping"}},
     // Unknown, missing and duplicate keys, at every level.
     {"unknown_key_top", 19, {"unknown key \"goals\"", "top level"}},
     {"unknown_key_payload", 13, {"unknown key \"colour\"", "world.payloads[1]", "color"}},
