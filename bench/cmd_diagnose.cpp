@@ -82,7 +82,7 @@ void addDiagnose(CLI::App& app, Runner* selected) {
   cmd->add_option("--preference", opts->preference,
                   "map or paper (default: the scenario's model.diagnosis.preference)");
   cmd->add_option("--alternatives", opts->alternatives, "how many alternative explanations")
-      ->check(CLI::NonNegativeNumber)
+      ->check(CLI::Range(0, kMaxAlternatives))
       ->capture_default_str();
   cmd->add_flag("--json", opts->json, "print one JSON object");
   cmd->callback([selected, opts] {

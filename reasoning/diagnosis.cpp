@@ -272,7 +272,7 @@ Diagnosis diagnose(const Domain& d, const FailureModel& m, const Belief& b, cons
 
   // Viterbi over the useful states: the preferred leaf, and the k+1 most
   // probable ones for the alternatives (one table when the preference is map).
-  const int k = std::max(0, k_alternatives);
+  const int k = std::clamp(k_alternatives, 0, kMaxAlternatives);
   std::vector<Track> tracks;
   tracks.emplace_back(preference, preference == Preference::kMap ? k + 1 : 1);
   if (preference == Preference::kPaper && k > 0) tracks.emplace_back(Preference::kMap, k + 1);

@@ -50,8 +50,12 @@ struct Diagnosis {
   std::optional<State> perceived;
 };
 
+// At most this many alternatives are kept (each costs a Viterbi entry per state).
+constexpr int kMaxAlternatives = 64;
+
 // Unknown percepts are ignored; a leaf is consistent when every known
-// percept agrees with its state (likelihood 0/1).
+// percept agrees with its state (likelihood 0/1). k_alternatives is
+// clamped to [0, kMaxAlternatives].
 Diagnosis diagnose(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
                    const Percepts& percepts, Preference preference = Preference::kMap,
                    int k_alternatives = 0);

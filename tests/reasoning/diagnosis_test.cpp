@@ -161,5 +161,15 @@ TEST_F(DiagnosisTest, AlternativesAreTheNextMostProbableLeaves) {
   EXPECT_NEAR(total, g.evidence, 1e-15);
 }
 
+TEST_F(DiagnosisTest, AlternativesAreCapped) {
+  // Nothing seen: all 26 leaves of the plan twice over (676) are consistent.
+  Plan twice = plan;
+  twice.insert(twice.end(), plan.begin(), plan.end());
+  Diagnosis g = diagnose(d, m, Belief::known(s0), twice, {}, Preference::kMap, 1000);
+  EXPECT_EQ(g.alternatives.size(), static_cast<size_t>(kMaxAlternatives));
+  EXPECT_TRUE(
+      diagnose(d, m, Belief::known(s0), twice, {}, Preference::kMap, -5).alternatives.empty());
+}
+
 }  // namespace
 }  // namespace pegaso
