@@ -1,0 +1,107 @@
+#include "bench/perceive_scene.h"
+
+#include <algorithm>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "sim/truth.h"
+#include "vision/noise.h"
+
+namespace pegaso {
+namespace {
+
+Rgb materialColor(const mjModel* m, const char* name) {
+  int id = mj_name2id(m, mjOBJ_MATERIAL, name);
+  if (id < 0) throw std::logic_error(std::string("model has no material '") + name + "'");
+  const float* c = m->mat_rgba + 4 * id;
+  return {c[0], c[1], c[2]};
+}
+
+}  // namespace
+
+vision::View toView(const sim::Frame& f) {
+  vision::View v;
+  v.name = f.camera.name;
+  cv::Mat rgb(f.height, f.width, CV_8UC3, const_cast<uint8_t*>(f.rgb.data()));
+  cv::cvtColor(rgb, v.bgr, cv::COLOR_RGB2BGR);
+  cv::Mat(f.height, f.width, CV_32F, const_cast<float*>(f.depth.data())).copyTo(v.depth);
+  vision::CameraModel& c = v.camera;
+  c.width = f.camera.width;
+  c.height = f.camera.height;
+  c.fx = f.camera.fx;
+  c.fy = f.camera.fy;
+  c.cx = f.camera.cx;
+  c.cy = f.camera.cy;
+  for (int i = 0; i < 9; ++i) c.rotation.val[i] = f.camera.rotation[i];
+  for (int i = 0; i < 3; ++i) c.position[i] = f.camera.position[i];
+  return v;
+}
+
+vision::SceneSpec visionScene(const Scenario& s, const sim::World& w) {
+  const mjModel* m = w.model();
+  vision::EffectorSpec e;
+  e.color = materialColor(m, "arm_ee");
+  int pad = mj_name2id(m, mjOBJ_GEOM, "pad");
+  if (pad < 0) throw std::logic_error("model has no geom 'pad'");
+  e.tip_radius = m->geom_size[3 * pad];
+  const sim::Places& places = w.index().places;
+  e.home_tip = {places.home_ee[0], places.home_ee[1], places.home_ee[2]};
+  e.home_radius = sim::kHomeRadius;
+  e.at_radius = sim::kAtRadius;
+  e.at_below = sim::kAtBelow;
+  e.at_above = sim::kAtAbove;
+  std::vector<Rgb> background;
+  for (const char* name : {"arm_link", "pallet", "slot", "floor"})
+    background.push_back(materialColor(m, name));
+  vision::SceneSpec spec = vision::SceneSpec::fromScenario(s, e, std::move(background));
+  spec.pallet_top = places.pallet_top;
+  return spec;
+}
+
+std::vector<vision::View> renderViews(sim::Renderer& r, sim::World& w, const Scenario& s,
+                                      std::mt19937_64* rng) {
+  std::vector<vision::View> views;
+  for (const std::string& cam : s.vision.cameras) {
+    views.push_back(toView(r.render(w, cam, s.vision.width, s.vision.height)));
+    if (rng) vision::addNoise(views.back(), s.vision.noise, *rng);
+  }
+  return views;
+}
+
+Towers randomTowers(const Scenario& s, std::mt19937_64& rng, const RandomStateOptions& o) {
+  std::uniform_real_distribution<double> unit(0, 1);
+  auto pick = [&](size_t n) { return std::uniform_int_distribution<size_t>(0, n - 1)(rng); };
+  std::vector<std::string> payloads;
+  for (const auto& p : s.payloads) payloads.push_back(p.name);
+  std::shuffle(payloads.begin(), payloads.end(), rng);
+  Towers t;
+  std::vector<std::vector<std::string>> towers(s.landmarks.size());
+  for (size_t i = 0; i < payloads.size(); ++i) {
+    if (i == 0 && unit(rng) < o.held) {
+      t.holding = payloads[i];
+      continue;
+    }
+    size_t l = pick(towers.size());
+    if (unit(rng) < o.ground || static_cast<int>(towers[l].size()) >= o.max_height)
+      t.ground.push_back(payloads[i]);
+    else
+      towers[l].push_back(payloads[i]);
+  }
+  std::vector<std::string> places{"l0", "lost"};
+  for (size_t l = 0; l < towers.size(); ++l) {
+    if (towers[l].empty())
+      places.push_back(s.landmarks[l].name);
+    else
+      places.push_back(towers[l].back());
+    if (!towers[l].empty()) t.towers.emplace_back(s.landmarks[l].name, towers[l]);
+  }
+  places.insert(places.end(), t.ground.begin(), t.ground.end());
+  if (!t.holding.empty())
+    t.ee = unit(rng) < 0.5 ? t.holding : "lost";
+  else
+    t.ee = places[pick(places.size())];
+  return t;
+}
+
+}  // namespace pegaso

@@ -1,0 +1,46 @@
+// The glue between the simulator and vision: rendered frames become vision
+// views, and the world's fixed appearance (the arm's colours, the tool's
+// size, the places of the EEAt rule) becomes what vision knows of the scene.
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "reasoning/scenario.h"
+#include "reasoning/state.h"
+#include "sim/frame.h"
+#include "sim/renderer.h"
+#include "sim/world.h"
+#include "vision/camera.h"
+#include "vision/scene.h"
+
+namespace pegaso {
+
+// The frame as a view: RGB to BGR, depth as CV_32F (copied).
+vision::View toView(const sim::Frame& f);
+
+// The scenario's descriptions, with the effector's colour, the tool's
+// radius and the background colours read from the world's model, and the
+// EEAt rule of sim/truth.h with the world's home tip.
+vision::SceneSpec visionScene(const Scenario& s, const sim::World& w);
+
+// The scenario's cameras (vision.cameras at vision.width x height) as
+// views of the world now; with `rng`, the scenario's vision.noise is added
+// from it (vision/noise.h).
+std::vector<vision::View> renderViews(sim::Renderer& r, sim::World& w, const Scenario& s,
+                                      std::mt19937_64* rng = nullptr);
+
+struct RandomStateOptions {
+  int max_height = 4;   // payloads in a tower
+  double held = 0.3;    // chance that one payload is held
+  double ground = 0.2;  // chance that a payload lies on the ground
+};
+
+// A random valid state of the scenario's world: towers on random
+// landmarks, payloads on the ground, maybe one held, and the end effector
+// where it can be: a clear payload or landmark, l0 or lost when it holds
+// nothing; the held payload or lost when it holds one.
+Towers randomTowers(const Scenario& s, std::mt19937_64& rng, const RandomStateOptions& o = {});
+
+}  // namespace pegaso

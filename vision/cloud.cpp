@@ -1,0 +1,119 @@
+#include "vision/cloud.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace pegaso::vision {
+namespace {
+
+int find(std::vector<int>& parent, int i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+int64_t voxelKey(int x, int y, int z) {
+  return (static_cast<int64_t>(x + (1 << 20)) << 42) | (static_cast<int64_t>(y + (1 << 20)) << 21) |
+         static_cast<int64_t>(z + (1 << 20));
+}
+
+}  // namespace
+
+Cloud buildCloud(const std::vector<View>& views, const ColorClasses& classes, const SceneSpec& spec,
+                 const CloudOptions& options) {
+  const double hx = spec.pallet.size[0] / 2 + options.margin;
+  const double hy = spec.pallet.size[1] / 2 + options.margin;
+  const double x0 = spec.pallet.at[0] - hx, x1 = spec.pallet.at[0] + hx;
+  const double y0 = spec.pallet.at[1] - hy, y1 = spec.pallet.at[1] + hy;
+  const double z0 = spec.pallet_top + options.min_height, z1 = spec.pallet_top + options.max_height;
+  Cloud cloud;
+  for (size_t vi = 0; vi < views.size(); ++vi) {
+    const View& view = views[vi];
+    const CameraModel& cam = view.camera;
+    CV_Assert(view.depth.type() == CV_32F && view.depth.size() == view.bgr.size());
+    cv::Mat labels;
+    classes.classify(view.bgr, labels);
+    for (int r = 0; r < labels.rows; ++r) {
+      uint8_t* lab = labels.ptr<uint8_t>(r);
+      const float* depth = view.depth.ptr<float>(r);
+      const double yc = (r + 0.5 - cam.cy) / cam.fy;
+      for (int c = 0; c < labels.cols; ++c) {
+        if (lab[c] == ColorClasses::kNone) continue;
+        const float z = depth[c];
+        if (!(z > 0) || !std::isfinite(z)) {
+          lab[c] = ColorClasses::kNone;
+          continue;
+        }
+        const cv::Vec3d w =
+            cam.rotation * cv::Vec3d((c + 0.5 - cam.cx) / cam.fx * z, yc * z, z) + cam.position;
+        if (w[2] < z0 || w[2] > z1 || w[0] < x0 || w[0] > x1 || w[1] < y0 || w[1] > y1) {
+          lab[c] = ColorClasses::kNone;
+          continue;
+        }
+        cloud.points.push_back({cv::Vec3f(w), lab[c], static_cast<uint8_t>(vi),
+                                static_cast<uint16_t>(c), static_cast<uint16_t>(r)});
+      }
+    }
+    cloud.labels.push_back(labels);
+    cloud.origins.push_back(cam.position);
+  }
+  return cloud;
+}
+
+std::vector<std::vector<int>> clusterPoints(const Cloud& cloud, uint8_t color, double voxel) {
+  std::vector<int> members, point_cell;
+  for (int i = 0; i < static_cast<int>(cloud.points.size()); ++i)
+    if (cloud.points[i].color == color) members.push_back(i);
+  // Occupied voxels in an open-addressing table (linear probing).
+  size_t size = 64;
+  while (size < 2 * members.size()) size <<= 1;
+  constexpr int64_t kEmpty = -1;
+  std::vector<int64_t> table(size, kEmpty);
+  std::vector<int> slot_cell(size, -1);
+  std::vector<int64_t> cells;
+  auto slotOf = [&](int64_t k) {
+    size_t h = static_cast<size_t>((k * 0x9E3779B97F4A7C15ull) >> 20) & (size - 1);
+    while (table[h] != kEmpty && table[h] != k) h = (h + 1) & (size - 1);
+    return h;
+  };
+  for (int i : members) {
+    const auto& p = cloud.points[i].p;
+    int64_t k = voxelKey(static_cast<int>(std::floor(p[0] / voxel)),
+                         static_cast<int>(std::floor(p[1] / voxel)),
+                         static_cast<int>(std::floor(p[2] / voxel)));
+    size_t h = slotOf(k);
+    if (table[h] == kEmpty) {
+      table[h] = k;
+      slot_cell[h] = static_cast<int>(cells.size());
+      cells.push_back(k);
+    }
+    point_cell.push_back(slot_cell[h]);
+  }
+  std::vector<int> parent(cells.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  // Half of the 26 neighbours suffices: each pair is seen from one side.
+  constexpr int64_t kX = int64_t{1} << 42, kY = int64_t{1} << 21;
+  for (int v = 0; v < static_cast<int>(cells.size()); ++v)
+    for (int dx = 0; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          if (dx == 0 && (dy < 0 || (dy == 0 && dz <= 0))) continue;
+          size_t h = slotOf(cells[v] + dx * kX + dy * kY + dz);
+          if (table[h] != kEmpty) parent[find(parent, v)] = find(parent, slot_cell[h]);
+        }
+  std::vector<int> cluster_of(cells.size(), -1);
+  std::vector<std::vector<int>> clusters;
+  for (size_t k = 0; k < members.size(); ++k) {
+    int root = find(parent, point_cell[k]);
+    if (cluster_of[root] < 0) {
+      cluster_of[root] = static_cast<int>(clusters.size());
+      clusters.emplace_back();
+    }
+    clusters[cluster_of[root]].push_back(members[k]);
+  }
+  std::sort(clusters.begin(), clusters.end(),
+            [](const auto& a, const auto& b) { return a.size() > b.size(); });
+  return clusters;
+}
+
+}  // namespace pegaso::vision
