@@ -1,5 +1,6 @@
 // `pegaso tasks SCENARIO [--json]`: every executable task instance in the
 // scenario's initial state, ranked as the controller's chooseTask ranks them.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
