@@ -20,5 +20,6 @@ void addRun(CLI::App& app, Runner* selected);
 void addEp(CLI::App& app, Runner* selected);
 void addDiagnose(CLI::App& app, Runner* selected);
 void addTasks(CLI::App& app, Runner* selected);
+void addPerceive(CLI::App& app, Runner* selected);
 
 }  // namespace pegaso::cli

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   cli::addEp(app, &selected);
   cli::addDiagnose(app, &selected);
   cli::addTasks(app, &selected);
+  cli::addPerceive(app, &selected);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
