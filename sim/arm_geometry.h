@@ -19,6 +19,9 @@ constexpr std::array<const char*, kArmJoints> kArmJointNames{"j1", "j2", "j3", "
 // 0.54 m above the pallet near the base, clear of every tower and of the
 // top camera's view of the pallet.
 constexpr std::array<double, kArmJoints> kHomePose{0.0, -0.55, 0.0, 1.60, 0.0, 2.0916, 0.0};
+// Where kHomePose puts the tool tip (m), to a millimetre: the side camera
+// keeps it in view. A test checks it against the model's kinematics.
+constexpr std::array<double, 3> kHomeTip{0.162, 0.100, 0.542};
 
 // Height of the tool tip above the pallet surface the arm is built to reach
 // (tool pointing down) over the whole ring: a tower of four 5 cm payloads,

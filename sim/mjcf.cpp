@@ -162,6 +162,14 @@ void payloads(std::ostringstream& x, const Scenario& s, const std::vector<Vec3>&
   }
 }
 
+// The centre of the points' bounding box: where a camera aims.
+Vec3 boxCentre(const std::vector<Vec3>& points) {
+  Vec3 lo = points.front(), hi = points.front();
+  for (const Vec3& p : points)
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  return {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
+}
+
 void cameras(std::ostringstream& x, const Scenario& s) {
   // What both cameras must hold in view: the pallet's surface and, above
   // every slot, a tower of kArmReachHeight.
@@ -173,21 +181,25 @@ void cameras(std::ostringstream& x, const Scenario& s) {
       for (const auto& l : s.landmarks)
         points.push_back({l.at[0] + sx * l.size[0], l.at[1] + sy * l.size[1], kArmReachHeight});
     }
-  const Vec3 target{s.pallet.at[0], s.pallet.at[1], 0.05};
+  // The side camera also shows the tool at home, grapple and all.
+  std::vector<Vec3> side = points;
+  for (double dz : {-0.06, 0.06}) side.push_back({kHomeTip[0], kHomeTip[1], kHomeTip[2] + dz});
   const double aspect = static_cast<double>(s.vision.width) / std::max(1, s.vision.height);
   const double deg = M_PI / 180;
   const struct {
     const char* name;
     Vec3 dir;
+    const std::vector<Vec3>& points;
   } views[] = {
-      {"top", {0, 0, 1}},
+      {"top", {0, 0, 1}, points},
       // From the pallet's -y side, turned away from the arm, 40 degrees up.
       {"side",
        {std::cos(-62 * deg) * std::cos(40 * deg), std::sin(-62 * deg) * std::cos(40 * deg),
-        std::sin(40 * deg)}},
+        std::sin(40 * deg)},
+       side},
   };
   for (const auto& v : views) {
-    CameraPose c = fitCamera(target, v.dir, kFovy * deg, aspect, points);
+    CameraPose c = fitCamera(boxCentre(v.points), v.dir, kFovy * deg, aspect, v.points);
     x << "    <camera name=\"" << v.name << "\" mode=\"fixed\" fovy=\"" << num(kFovy) << "\" pos=\""
       << nums({c.pos[0], c.pos[1], c.pos[2]}) << "\" xyaxes=\""
       << nums({c.x[0], c.x[1], c.x[2], c.y[0], c.y[1], c.y[2]}) << "\"/>\n";

@@ -147,6 +147,19 @@ TEST_F(Render, BothCamerasSeeEveryLandmarkAndTheTopOneSeesFreeSlotOutlines) {
   EXPECT_LT(brightness(edge) * 1.5, brightness(inside));
 }
 
+TEST_F(Render, SideCameraShowsTheToolAtHome) {
+  Frame f = r.render(w, "side", 640, 480);
+  auto uvz = f.camera.project(w.eePosition());
+  ASSERT_TRUE(uvz[0] >= 0 && uvz[0] < 640 && uvz[1] >= 0 && uvz[1] < 480);
+  // Just above the tip, the grapple itself (nearer than anything behind).
+  const Vec3 ee = w.eePosition();
+  auto above = f.camera.project({ee[0], ee[1], ee[2] + 0.02});
+  const int col = static_cast<int>(above[0]), row = static_cast<int>(above[1]);
+  EXPECT_NEAR(f.depthAt(col, row), above[2], 0.04);
+  const uint8_t* px = f.rgbAt(col, row);
+  EXPECT_LT(px[0] + px[1] + px[2], 3 * 60);  // the dark end effector
+}
+
 TEST_F(Render, ShadowsCanBeAskedFor) {
   Renderer shaded(w.model(), {.shadows = true});
   Frame plain = r.render(w, "side", 320, 240), shadow = shaded.render(w, "side", 320, 240);

@@ -33,6 +33,7 @@ TEST(World, ArmStartsAtHomeAndHoldsIt) {
   auto q = w.armQpos();
   for (int i = 0; i < kArmJoints; ++i) EXPECT_DOUBLE_EQ(q[i], kHomePose[i]);
   Vec3 home = w.eePosition();
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(home[k], kHomeTip[k], 0.001);
   // Tool pointing down at home, well above every payload.
   const mjtNum* r = w.data()->site_xmat + 9 * w.index().ee_site;
   EXPECT_LT(r[8], -0.999);
