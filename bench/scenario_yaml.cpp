@@ -7,6 +7,8 @@
 
 #include "bench/scenario_field.h"
 #include "bench/scenario_validate.h"
+#include "controller/golog_parser.h"
+#include "reasoning/domain.h"
 #include "reasoning/error.h"
 
 namespace pegaso {
@@ -328,6 +330,8 @@ void validateTaskFile(const Scenario& s, int line) {
   if (!std::filesystem::is_regular_file(s.tasks_path, ec))
     throw InputError("task file \"" + s.tasks + "\" not found (looked for " + s.tasks_path + ")",
                      s.file, line);
+  // Rejects a library that does not parse, at its own file:line:column.
+  golog::loadLibrary(s.tasks_path, Domain::fromScenario(s));
 }
 
 }  // namespace pegaso
