@@ -2,7 +2,8 @@
 # pegaso's one-command setup: install what is missing, build, then either run
 # the default scenario (`run`) or the whole test suite (`test`). Idempotent.
 # Environment: PEGASO_BUILD (build folder, default build), PEGASO_SANITIZE=ON
-# (ASan+UBSan build), PEGASO_WERROR=ON (warnings are errors).
+# (ASan+UBSan build), PEGASO_WERROR=ON (warnings are errors), PEGASO_TEST_LABELS
+# (a ctest label regex: only those modules' tests).
 set -euo pipefail
 mode=${1:-}
 case "$mode" in run|test) ;; *) echo "usage: bench/quickstart.sh run|test" >&2; exit 2;; esac
@@ -36,5 +37,7 @@ if [ "$mode" = run ]; then
   "$build/bench/pegaso" run scenarios/express_pallet.yaml --out "$out"
   echo "pegaso: output in $root/$out"
 else
-  ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
+  labels=()
+  [ -n "${PEGASO_TEST_LABELS:-}" ] && labels=(-L "$PEGASO_TEST_LABELS")
+  ctest --test-dir "$build" --output-on-failure -j "$(nproc)" "${labels[@]}"
 fi

@@ -8,7 +8,7 @@ function(pegaso_module_test module)
   add_executable(${module}_test ${srcs})
   target_link_libraries(${module}_test PRIVATE ${ARGN} GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_definitions(${module}_test PRIVATE PEGASO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${module}_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  gtest_discover_tests(${module}_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS ${module})
 endfunction()
 
 pegaso_module_test(reasoning reasoning)
