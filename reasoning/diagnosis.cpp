@@ -178,25 +178,9 @@ Diagnosis diagnose(const Domain& d, const FailureModel& m, const Belief& b, cons
   const PerceptMatcher matcher(d, percepts);
   const size_t n = plan.size();
 
-  // A payload that no later step can move (no grasp or moveTo of it: only
-  // their failures bring fall or shift) keeps its support to the end, so a
-  // state where such a payload contradicts the percepts reaches no
-  // agreeing leaf and is dropped (exact: the dropped mass never agrees).
-  std::vector<std::vector<int>> settled(n + 1);
-  {
-    std::vector<char> moved(d.numPayloads(), 0);
-    for (size_t t = n + 1; t-- > 0;) {
-      if (t < n && plan[t].type != ActionType::kGoTo && d.isPayload(plan[t].x))
-        moved[plan[t].x] = 1;
-      for (int x = 0; x < d.numPayloads(); ++x)
-        if (!moved[x]) settled[t].push_back(x);
-    }
-  }
-  auto viable = [&](const auto& s, size_t depth) {
-    for (int x : settled[depth])
-      if (!matcher.allowsSupport(x, s.support(x))) return false;
-    return true;
-  };
+  // States from which no leaf can agree with the percepts are dropped.
+  const SettledFilter settled(d, plan, matcher);
+  auto viable = [&](const auto& s, size_t depth) { return settled.viable(s, depth); };
 
   // Forward: the distinct states of each depth with their mass and the
   // branches between them (the states themselves are not kept: a history
@@ -239,7 +223,10 @@ Diagnosis diagnose(const Domain& d, const FailureModel& m, const Belief& b, cons
     const bool last = t + 1 == n;
     expandLayer(
         d, m, layer, plan[t], &next,
-        [&](const PackedState& s) { return last ? matcher.matches(s) : viable(s, t + 1); }, record);
+        [&](const PackedState& s, int, const Outcome&) {
+          return last ? matcher.matches(s) : viable(s, t + 1);
+        },
+        record);
     if (last) agrees.assign(next.size(), 1);
     for (size_t i = 0; i + 1 < mv.offsets.size(); ++i)
       mv.offsets[i + 1] = std::max(mv.offsets[i + 1], mv.offsets[i]);

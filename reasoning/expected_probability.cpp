@@ -18,21 +18,42 @@ struct Mass {
 // states; the branches of the last action are handed to
 // onLeaf(mass of the leaf, its count, its best, its state) without merging,
 // since only sums over them are asked. A leaf here is a merged history
-// class; summing them is exact.
-template <class F>
-void forward(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
+// class; summing them is exact. A state that holds a payload no later
+// moveTo puts down can do nothing more (every later action is impossible:
+// forced failures of probability 1, no exogenous action), so it is handed
+// to onLeaf at once instead of being carried to the last layer.
+// Only states for which viable(state, depth) holds are carried on (their
+// dropped subtrees are not handed to onLeaf).
+template <class V, class F>
+void forward(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan, V&& viable,
              F&& onLeaf) {
   if (b.worlds.empty()) return;
+  const size_t n = plan.size();
+  // put_down[t][x]: some moveTo(x, y) among plan[t..].
+  std::vector<std::vector<char>> put_down(n + 1, std::vector<char>(d.numPayloads(), 0));
+  for (size_t t = n; t-- > 0;) {
+    put_down[t] = put_down[t + 1];
+    if (plan[t].type == ActionType::kMoveTo && d.isPayload(plan[t].x)) put_down[t][plan[t].x] = 1;
+  }
+  auto stuck = [&](const auto& s, size_t depth) {
+    return depth < n && s.holding() != State::kNone && !put_down[depth][s.holding()];
+  };
   StateLayer layer, next;
   std::vector<Mass> mass, next_mass;
-  initialLayer(b, &layer, [&](int w, int node) {
+  layer.reset(b.worlds[0].first, static_cast<int>(b.worlds.size()));
+  for (auto& [s, p] : b.worlds) {
+    if (!(p > 0) || !viable(s, 0)) continue;
+    if (stuck(s, 0)) {
+      onLeaf(Mass{p, 1, p}, s);
+      continue;
+    }
+    const int node = layer.intern(s);
     if (node == static_cast<int>(mass.size())) mass.emplace_back();
-    const double p = b.worlds[w].second;
     mass[node].p += p;
     mass[node].count += 1;
     mass[node].best = std::max(mass[node].best, p);
-  });
-  if (plan.empty()) {
+  }
+  if (n == 0) {
     State s = layer.shape();
     for (int i = 0; i < layer.size(); ++i) {
       layer.load(i, &s);
@@ -40,9 +61,18 @@ void forward(const Domain& d, const FailureModel& m, const Belief& b, const Plan
     }
     return;
   }
-  for (size_t t = 0; t + 1 < plan.size(); ++t) {
+  State leaf = layer.shape();
+  for (size_t t = 0; t + 1 < n; ++t) {
     next_mass.clear();
-    expandLayer(d, m, layer, plan[t], &next, [&](int from, int, const Outcome& o, int to) {
+    auto keep = [&](const PackedState& s, int from, const Outcome& o) {
+      if (!viable(s, t + 1)) return false;
+      if (!stuck(s, t + 1)) return true;
+      const Mass& f = mass[from];
+      leaf.unpack(s.bytes);
+      onLeaf(Mass{f.p * o.p, f.count, f.best * o.p}, leaf);
+      return false;
+    };
+    expandLayer(d, m, layer, plan[t], &next, keep, [&](int from, int, const Outcome& o, int to) {
       if (to == static_cast<int>(next_mass.size())) next_mass.emplace_back();
       const Mass& f = mass[from];
       Mass& x = next_mass[to];
@@ -59,6 +89,14 @@ void forward(const Domain& d, const FailureModel& m, const Belief& b, const Plan
   });
 }
 
+// Every state is carried on.
+template <class F>
+void forward(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
+             F&& onLeaf) {
+  forward(
+      d, m, b, plan, [](const auto&, size_t) { return true; }, onLeaf);
+}
+
 }  // namespace
 
 PlanEvaluation evaluatePlan(const Domain& d, const FailureModel& m, const Belief& b,
@@ -71,6 +109,28 @@ PlanEvaluation evaluatePlan(const Domain& d, const FailureModel& m, const Belief
     e.leaves += x.count;
   });
   return e;
+}
+
+double literalGoalProbability(const Domain& d, const FailureModel& m, const Belief& b,
+                              const Plan& plan, const Percepts& goal) {
+  const PerceptMatcher literals(d, goal);
+  const SettledFilter settled(d, plan, literals);
+  double ep = 0;
+  forward(
+      d, m, b, plan, [&](const auto& s, size_t depth) { return settled.viable(s, depth); },
+      [&](const Mass& x, const State& s) {
+        if (literals.matches(s)) ep += x.p;
+      });
+  return ep;
+}
+
+Percepts idealGoalLiterals(const Domain& d, const State& ideal) {
+  Percepts goal;
+  for (auto& [x, y] : onAtomsOf(d, ideal)) goal.push_back(Percept::isOn(x, y, PerceptValue::kTrue));
+  for (int x = 0; x < d.numPayloads(); ++x)
+    goal.push_back(
+        Percept::isHolding(x, ideal.holding() == x ? PerceptValue::kTrue : PerceptValue::kFalse));
+  return goal;
 }
 
 std::vector<std::pair<State, double>> finalStates(const Domain& d, const FailureModel& m,

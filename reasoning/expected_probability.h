@@ -10,6 +10,7 @@
 
 #include "reasoning/belief.h"
 #include "reasoning/failure_model.h"
+#include "reasoning/percept.h"
 
 namespace pegaso {
 
@@ -24,6 +25,18 @@ struct PlanEvaluation {
 PlanEvaluation evaluatePlan(const Domain& d, const FailureModel& m, const Belief& b,
                             const Plan& plan, const std::function<bool(const State&)>& goal,
                             const std::function<double(const State&)>& value = {});
+
+// EP(G | plan) for a goal G that is a conjunction of fluent literals,
+// written as percepts (isOn, isHolding, isEEAt, isClear with value 0 or 1;
+// unknown ones are ignored): the number evaluatePlan gives for that goal,
+// from a forward pass that drops every state in which a payload no later
+// step moves contradicts a literal about its support (no leaf below it
+// satisfies G). Only EP: no leaf count, no expected value.
+double literalGoalProbability(const Domain& d, const FailureModel& m, const Belief& b,
+                              const Plan& plan, const Percepts& goal);
+// The literals of idealGoal(d, ideal): the On atoms of the ideal outcome,
+// and isHolding(x) true for the payload it holds, false for the others.
+Percepts idealGoalLiterals(const Domain& d, const State& ideal);
 
 // The distribution of sit(trans(e)) over the leaves: each distinct final
 // state with its probability, in order of first arrival.

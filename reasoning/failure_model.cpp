@@ -81,24 +81,23 @@ double FailureModel::successProbability(const Domain& d, const State& s, const A
   return poss(d, s, a) ? successProbability(a) : 0.0;
 }
 
-void FailureModel::outcomes(const Domain& d, const State& s, const Action& a,
-                            std::vector<Outcome>* out) const {
-  out->clear();
+int FailureModel::outcomes(const Domain& d, const State& s, const Action& a, Outcome* out) const {
+  int n = 0;
   if (!poss(d, s, a)) {
-    out->push_back({false, true, Exogenous::none(), 1.0});
-    return;
+    out[n++] = {false, true, Exogenous::none(), 1.0};
+    return n;
   }
   const double ps = successProbability(a);
-  if (ps > 0) out->push_back({true, false, Exogenous::none(), ps});
+  if (ps > 0) out[n++] = {true, false, Exogenous::none(), ps};
   const double pf = 1 - ps;
-  if (pf <= 0) return;
+  if (pf <= 0) return n;
   // "none" first, its mass known once the rows that apply are summed.
-  const size_t none_at = out->size();
-  out->push_back({false, false, Exogenous::none(), 0});
+  const int none_at = n;
+  out[n++] = {false, false, Exogenous::none(), 0};
   double rows = 0;
   auto add = [&](const Exogenous& e, double r) {
     if (r <= 0) return;
-    out->push_back({false, false, e, pf * r});
+    out[n++] = {false, false, e, pf * r};
     rows += r;
   };
   switch (a.type) {
@@ -126,10 +125,18 @@ void FailureModel::outcomes(const Domain& d, const State& s, const Action& a,
       break;
   }
   const double none = 1 - rows;
-  if (none > kNoneEpsilon)
-    (*out)[none_at].p = pf * none;
-  else
-    out->erase(out->begin() + static_cast<std::ptrdiff_t>(none_at));
+  if (none > kNoneEpsilon) {
+    out[none_at].p = pf * none;
+    return n;
+  }
+  std::copy(out + none_at + 1, out + n, out + none_at);
+  return n - 1;
+}
+
+void FailureModel::outcomes(const Domain& d, const State& s, const Action& a,
+                            std::vector<Outcome>* out) const {
+  out->resize(maxOutcomes(d));
+  out->resize(outcomes(d, s, a, out->data()));
 }
 
 std::vector<Outcome> FailureModel::outcomes(const Domain& d, const State& s,

@@ -39,6 +39,9 @@ class FailureModel {
   // name). Their probabilities sum to 1. Writes into *out (cleared first).
   void outcomes(const Domain& d, const State& s, const Action& a, std::vector<Outcome>* out) const;
   std::vector<Outcome> outcomes(const Domain& d, const State& s, const Action& a) const;
+  // The same into out[0 .. n), returning n; out has room for maxOutcomes(d).
+  int outcomes(const Domain& d, const State& s, const Action& a, Outcome* out) const;
+  static int maxOutcomes(const Domain& d) { return 3 + d.numLandmarks(); }
 
   // Rows of the exogenous table (domain.md), for reports.
   double fallAfterGrasp() const { return fall_grasp_; }

@@ -6,18 +6,17 @@ namespace pegaso {
 
 namespace {
 
-// A 64-bit hash of packed words, with the splitmix64 finaliser.
+// Folded 128-bit product: one multiplication mixes every bit of a and b.
+inline uint64_t mix(uint64_t a, uint64_t b) {
+  const unsigned __int128 r = static_cast<unsigned __int128>(a) * b;
+  return static_cast<uint64_t>(r) ^ static_cast<uint64_t>(r >> 64);
+}
+
+// A 64-bit hash of packed words (the scheme of wyhash).
 uint64_t hashWords(const uint64_t* w, int n) {
   uint64_t h = 0x9E3779B97F4A7C15ull;
-  for (int i = 0; i < n; ++i) {
-    h = (h ^ w[i]) * 0xBF58476D1CE4E5B9ull;
-    h ^= h >> 31;
-  }
-  h ^= h >> 30;
-  h *= 0xBF58476D1CE4E5B9ull;
-  h ^= h >> 27;
-  h *= 0x94D049BB133111EBull;
-  return h ^ (h >> 31);
+  for (int i = 0; i < n; ++i) h = mix(h ^ w[i], 0xBF58476D1CE4E5B9ull);
+  return mix(h, 0x94D049BB133111EBull);
 }
 
 }  // namespace

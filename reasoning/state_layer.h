@@ -11,6 +11,7 @@
 #include "reasoning/belief.h"
 #include "reasoning/effects.h"
 #include "reasoning/failure_model.h"
+#include "reasoning/percept.h"
 
 namespace pegaso {
 
@@ -65,14 +66,35 @@ struct PackedState {
   int numPayloads() const { return payloads; }
 };
 
-// Layer 0: the worlds of the belief with P(W) > 0 (the belief must have a
-// world). Calls onWorld(world index, node index) for each.
-template <class F>
-void initialLayer(const Belief& b, StateLayer* layer, F&& onWorld) {
-  layer->reset(b.worlds.at(0).first, static_cast<int>(b.worlds.size()));
-  for (int w = 0; w < static_cast<int>(b.worlds.size()); ++w)
-    if (b.worlds[w].second > 0) onWorld(w, layer->intern(b.worlds[w].first));
-}
+// A payload that no step of plan[t..] can move (no grasp or moveTo of it;
+// fall and shift follow only their failures) keeps its support to the end.
+// So a state at depth t where such a payload contradicts the literals of a
+// matcher (percepts, or a goal) has no leaf below it that agrees with
+// them: the dynamic programs drop it, exactly.
+class SettledFilter {
+ public:
+  SettledFilter(const Domain& d, const Plan& plan, const PerceptMatcher& literals)
+      : literals_(literals), settled_(plan.size() + 1) {
+    std::vector<char> moved(d.numPayloads(), 0);
+    for (size_t t = plan.size() + 1; t-- > 0;) {
+      if (t < plan.size() && plan[t].type != ActionType::kGoTo && d.isPayload(plan[t].x))
+        moved[plan[t].x] = 1;
+      for (int x = 0; x < d.numPayloads(); ++x)
+        if (!moved[x]) settled_[t].push_back(x);
+    }
+  }
+  // Whether s (a State or a PackedState) at `depth` may still agree.
+  template <class S>
+  bool viable(const S& s, size_t depth) const {
+    for (int x : settled_[depth])
+      if (!literals_.allowsSupport(x, s.support(x))) return false;
+    return true;
+  }
+
+ private:
+  const PerceptMatcher& literals_;
+  std::vector<std::vector<int>> settled_;  // per depth
+};
 
 // Every branch of executing a from every state of `from`, with P > 0, in
 // node order and, within a node, in the tie order of its outcomes:
@@ -81,12 +103,12 @@ template <class F>
 void forEachBranch(const Domain& d, const FailureModel& m, const StateLayer& from, const Action& a,
                    F&& onBranch) {
   if (from.size() == 0) return;
-  std::vector<Outcome> outs;
+  std::vector<Outcome> outs(FailureModel::maxOutcomes(d));
   State current = from.shape(), next = current;
   for (int i = 0; i < from.size(); ++i) {
     from.load(i, &current);
-    m.outcomes(d, current, a, &outs);
-    for (int j = 0; j < static_cast<int>(outs.size()); ++j) {
+    const int n = m.outcomes(d, current, a, outs.data());
+    for (int j = 0; j < n; ++j) {
       // A failure with no exogenous action changes nothing.
       if (!outs[j].success && outs[j].exogenous.type == ExogenousType::kNone) {
         onBranch(i, j, outs[j], current);
@@ -100,31 +122,32 @@ void forEachBranch(const Domain& d, const FailureModel& m, const StateLayer& fro
 }
 
 // The next layer (*to, emptied first) after executing a from every state of
-// `from`, keeping the successors for which keep(PackedState) holds:
+// `from`, keeping the successors for which keep(PackedState, from node,
+// outcome) holds:
 // onBranch(from node, outcome index, outcome, to node) for every kept
 // branch, in the order of forEachBranch. Successors are computed on the
 // packed form, without building a State each.
 template <class Keep, class F>
 void expandLayer(const Domain& d, const FailureModel& m, const StateLayer& from, const Action& a,
                  StateLayer* to, Keep&& keep, F&& onBranch) {
-  // Layers grow by less than twice per step on the plans of the benchmarks.
-  to->reset(from.shape(), 2 * from.size());
+  // Room for 1.5 times as many states; the table grows if need be.
+  to->reset(from.shape(), from.size() + from.size() / 2);
   if (from.size() == 0) return;
-  std::vector<Outcome> outs;
+  std::vector<Outcome> outs(FailureModel::maxOutcomes(d));
   State current = from.shape();
   const int width = from.width();
   std::vector<uint64_t> key(width);
   PackedState packed{reinterpret_cast<int8_t*>(key.data()), current.numPayloads()};
   for (int i = 0; i < from.size(); ++i) {
     from.load(i, &current);
-    m.outcomes(d, current, a, &outs);
+    const int n = m.outcomes(d, current, a, outs.data());
     const uint64_t* parent = from.words(i);
-    for (int j = 0; j < static_cast<int>(outs.size()); ++j) {
+    for (int j = 0; j < n; ++j) {
       const Outcome& o = outs[j];
       std::copy(parent, parent + width, key.begin());
       if (o.success) progressEffect(d, packed, a);
       exogenousEffect(d, packed, o.exogenous);
-      if (keep(static_cast<const PackedState&>(packed)))
+      if (keep(static_cast<const PackedState&>(packed), i, o))
         onBranch(i, j, o, to->internPacked(key.data()));
     }
   }

@@ -76,6 +76,21 @@ void BM_EvaluatePlanDP(benchmark::State& st) {
   st.SetComplexityN(st.range(0));
 }
 
+// EP of the plan's ideal outcome alone, by the goal-directed pass.
+void BM_GoalProbabilityDP(benchmark::State& st) {
+  const Large& w = large();
+  Plan plan = w.plan(static_cast<int>(st.range(0)));
+  Belief b = Belief::known(w.s0);
+  Percepts goal = idealGoalLiterals(w.d, idealOutcome(w.d, w.s0, plan));
+  double ep = 0;
+  for (auto _ : st) {
+    ep = literalGoalProbability(w.d, w.m, b, plan, goal);
+    benchmark::DoNotOptimize(ep);
+  }
+  st.counters["ep"] = ep;
+  st.SetComplexityN(st.range(0));
+}
+
 // Arguments: n, whether the observation is partial, k alternatives.
 void BM_DiagnoseDP(benchmark::State& st) {
   const Large& w = large();
@@ -127,6 +142,11 @@ void BM_DiagnoseLeaves(benchmark::State& st) {
 }
 
 BENCHMARK(BM_EvaluatePlanDP)
+    ->RangeMultiplier(2)
+    ->Range(4, 32)
+    ->Complexity()
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_GoalProbabilityDP)
     ->RangeMultiplier(2)
     ->Range(4, 32)
     ->Complexity()

@@ -24,7 +24,8 @@ TEST(Agreement, ExpectedProbabilityMatchesLeafEnumeration) {
     const auto& ls = k.leaves;
     // A random goal: the state of a random leaf, else the ideal outcome.
     const State* leaf = k.randomLeafState(r);
-    auto goal = idealGoal(d, leaf ? *leaf : idealOutcome(d, k.b.worlds[0].first, k.plan));
+    const State target = leaf ? *leaf : idealOutcome(d, k.b.worlds[0].first, k.plan);
+    auto goal = idealGoal(d, target);
     auto value = [](const State& s) { return static_cast<double>(s.ee() + s.holding()); };
     PlanEvaluation e = evaluatePlan(d, k.m, k.b, k.plan, goal, value);
     double total = 0, ev = 0;
@@ -36,6 +37,16 @@ TEST(Agreement, ExpectedProbabilityMatchesLeafEnumeration) {
     ASSERT_NEAR(e.ep, oracle::expectedProbability(ls, goal), 1e-12) << "case " << c;
     ASSERT_NEAR(e.expected_value, ev, 1e-12 * (1 + std::abs(ev))) << "case " << c;
     ASSERT_EQ(e.leaves, static_cast<double>(ls.size())) << "case " << c;
+    // The goal-directed pass: the ideal goal as literals, and a random
+    // conjunction of literals.
+    ASSERT_NEAR(literalGoalProbability(d, k.m, k.b, k.plan, idealGoalLiterals(d, target)), e.ep,
+                1e-12)
+        << "case " << c;
+    Percepts literals = rc::observation(d, target, r);
+    auto agrees = [&](const State& s) { return consistent(d, s, literals); };
+    ASSERT_NEAR(literalGoalProbability(d, k.m, k.b, k.plan, literals),
+                oracle::expectedProbability(ls, agrees), 1e-12)
+        << "case " << c;
     cases += ls.size() > 1;
     // The distribution of final states, and the best leaf reaching each.
     auto finals = finalStates(d, k.m, k.b, k.plan);

@@ -57,6 +57,8 @@ TEST_F(WorkedExample, ExpectedProbability) {
   PlanEvaluation e = evaluatePlan(d, m, b, plan, idealGoal(d, idealOutcome(d, s0, plan)));
   EXPECT_NEAR(e.ep, 0.77425, 1e-12);
   EXPECT_EQ(e.leaves, 26.0);
+  Percepts literals = idealGoalLiterals(d, idealOutcome(d, s0, plan));
+  EXPECT_NEAR(literalGoalProbability(d, m, b, plan, literals), 0.77425, 1e-12);
   auto fallen = [&](const State& s) { return s.badPosition(d, p2); };
   EXPECT_NEAR(evaluatePlan(d, m, b, plan, fallen).ep, 0.0912, 1e-12);
 }
