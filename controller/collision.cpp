@@ -122,6 +122,14 @@ bool CollisionModel::hit(const Geom& a, const Geom& b) {
   return fcl::collide(a.object.get(), b.object.get(), request, result) > 0;
 }
 
+bool CollisionModel::selfCollides(const Eigen::VectorXd& q) {
+  kinematics(q, model_.model()->qpos0);
+  for (auto& g : arm_) placeFromData(g);
+  for (auto& [i, j] : self_pairs_)
+    if (hit(arm_[i], arm_[j])) return true;
+  return false;
+}
+
 Pose CollisionModel::bodyPose(const Eigen::VectorXd& q, const double* qpos, int body) {
   kinematics(q, qpos);
   Pose p;

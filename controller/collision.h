@@ -42,6 +42,8 @@ class CollisionModel {
 
   // True when arm configuration q collides in the scene.
   bool collides(const Eigen::VectorXd& q, const CollisionScene& scene);
+  // True when the arm at q collides with itself (nothing else is looked at).
+  bool selfCollides(const Eigen::VectorXd& q);
   // The pose of a body at arm configuration q (the tool body, for offsets).
   Pose bodyPose(const Eigen::VectorXd& q, const double* qpos, int body);
   // An upper bound of how far any point of the arm (and of a payload held

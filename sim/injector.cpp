@@ -1,5 +1,6 @@
 #include "sim/injector.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace pegaso::sim {
@@ -17,6 +18,23 @@ const Outcome& pickOutcome(const std::vector<Outcome>& outcomes, double u) {
   for (auto it = outcomes.rbegin(); it != outcomes.rend(); ++it)
     if (it->p > 0) return *it;
   return outcomes.back();
+}
+
+std::pair<int, int> binomialInterval(int n, double p, double mass) {
+  const double tail = (1 - mass) / 2;
+  std::vector<double> pmf(n + 1);
+  for (int k = 0; k <= n; ++k) {
+    if (p <= 0 || p >= 1) {
+      pmf[k] = (p <= 0 ? k == 0 : k == n) ? 1.0 : 0.0;
+      continue;
+    }
+    pmf[k] = std::exp(std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0) +
+                      k * std::log(p) + (n - k) * std::log1p(-p));
+  }
+  int lo = 0, hi = n;
+  for (double below = 0; lo < n && below + pmf[lo] <= tail; ++lo) below += pmf[lo];
+  for (double above = 0; hi > 0 && above + pmf[hi] <= tail; --hi) above += pmf[hi];
+  return {lo, hi};
 }
 
 FailureInjector::FailureInjector(Domain d, FailureModel model, uint64_t seed)

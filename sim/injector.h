@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "reasoning/event.h"
@@ -48,5 +49,10 @@ double uniform01(std::mt19937_64& rng);
 // The outcome a uniform draw u in [0, 1) picks from outcomes (in their
 // order, by cumulative probability).
 const Outcome& pickOutcome(const std::vector<Outcome>& outcomes, double u);
+
+// The central interval [lo, hi] of Binomial(n, p): each tail outside it
+// holds at most (1 - mass) / 2. An injected count outside it (mass 0.99) is
+// evidence that the injector does not follow its model.
+std::pair<int, int> binomialInterval(int n, double p, double mass);
 
 }  // namespace pegaso::sim
