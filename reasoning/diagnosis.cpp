@@ -48,7 +48,7 @@ bool sameP(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(a, b)
 
 // Whether a costs strictly less than b under the preference (equal costs
 // are decided by the tie order, elsewhere).
-bool better(Preference pref, const Entry& a, const Entry& b) {
+inline bool better(Preference pref, const Entry& a, const Entry& b) {
   const bool same_p = sameP(a.p, b.p);
   if (pref == Preference::kMap && !same_p) return a.p > b.p;
   if (a.exo != b.exo) return a.exo < b.exo;
@@ -91,11 +91,15 @@ class Track {
   // Keeps the survivors as the new depth, in the order they arrived.
   void end() {
     where_.assign(candidates_, -1);
-    for (size_t node = 0; node < counts_.size(); ++node)
+    size_t survivors = 0;
+    for (size_t node = 0; node < counts_.size(); ++node) {
       for (int i = 0; i < counts_[node]; ++i) where_[ids_[node * cap_ + i]] = node * cap_ + i;
-    depths_.emplace_back();
+      survivors += counts_[node];
+    }
+    auto& depth = depths_.emplace_back();
+    depth.reserve(survivors);
     for (int32_t slot : where_)
-      if (slot >= 0) depths_.back().push_back(slots_[slot]);
+      if (slot >= 0) depth.push_back(slots_[slot]);
   }
   // The next depth from the branches of each node of the last one, into
   // the useful states only (slot_of: a useful state's number, else -1).
