@@ -172,6 +172,84 @@ Event replay(const Domain& d, const FailureModel& m, const State& s0, const Plan
   return e;
 }
 
+// The forward pass of diagnosis: the distinct states of each depth with
+// their mass and the branches between them (the states themselves are not
+// kept: a history is replayed from its outcome indices). States from which
+// no leaf can agree with the percepts are dropped; of the last depth only
+// the states that agree are kept.
+struct Forward {
+  StateLayer last;                 // the agreeing states after the plan
+  std::vector<double> mass;        // of each of them
+  std::vector<Entry> worlds;       // the initial worlds kept, as depth-0 prefixes
+  std::vector<int> sizes;          // distinct states per depth
+  std::vector<Transitions> moves;  // per step
+};
+
+Forward forwardPass(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
+                    const PerceptMatcher& matcher) {
+  const size_t n = plan.size();
+  const SettledFilter settled(d, plan, matcher);
+  auto keep = [&](const auto& s, size_t depth) {
+    return depth == n ? matcher.matches(s) : settled.viable(s, depth);
+  };
+  Forward f;
+  f.moves.resize(n);
+  StateLayer& layer = f.last;
+  StateLayer next;
+  std::vector<double> next_mass;
+  layer.reset(b.worlds[0].first, static_cast<int>(b.worlds.size()));
+  for (int w = 0; w < static_cast<int>(b.worlds.size()); ++w) {
+    if (!(b.worlds[w].second > 0) || !keep(b.worlds[w].first, 0)) continue;
+    const int node = layer.intern(b.worlds[w].first);
+    if (node == static_cast<int>(f.mass.size())) f.mass.push_back(0);
+    f.mass[node] += b.worlds[w].second;
+    f.worlds.push_back({b.worlds[w].second, w, node, 0, 0, 0});
+  }
+  f.sizes.push_back(layer.size());
+  for (size_t t = 0; t < n; ++t) {
+    Transitions& mv = f.moves[t];
+    mv.offsets.assign(layer.size() + 1, 0);
+    mv.branches.reserve(static_cast<size_t>(layer.size()) * 2);
+    next_mass.clear();
+    auto record = [&](int from, int j, const Outcome& o, int to) {
+      if (to == static_cast<int>(next_mass.size())) next_mass.push_back(0);
+      next_mass[to] += f.mass[from] * o.p;
+      mv.branches.push_back(
+          {o.p, to, static_cast<int16_t>(j), !o.success, o.exogenous.type != ExogenousType::kNone});
+      mv.offsets[from + 1] = static_cast<int>(mv.branches.size());
+    };
+    expandLayer(
+        d, m, layer, plan[t], &next,
+        [&](const PackedState& s, int, const Outcome&) { return keep(s, t + 1); }, record);
+    for (size_t i = 0; i + 1 < mv.offsets.size(); ++i)
+      mv.offsets[i + 1] = std::max(mv.offsets[i + 1], mv.offsets[i]);
+    std::swap(layer, next);
+    std::swap(f.mass, next_mass);
+    f.sizes.push_back(layer.size());
+  }
+  return f;
+}
+
+// The backward pass: the states from which an agreeing leaf is reachable
+// (every state of the last depth). A useful state gets a number in its
+// depth, the others -1; *useful counts them per depth.
+std::vector<std::vector<int32_t>> usefulStates(const Forward& f, std::vector<int>* useful) {
+  const size_t n = f.moves.size();
+  std::vector<std::vector<int32_t>> slot_of(n + 1);
+  useful->assign(n + 1, 0);
+  for (size_t t = n + 1; t-- > 0;) {
+    slot_of[t].assign(f.sizes[t], -1);
+    for (int i = 0; i < f.sizes[t]; ++i) {
+      bool reaches = t == n;
+      if (t < n)
+        for (int k = f.moves[t].offsets[i]; k < f.moves[t].offsets[i + 1] && !reaches; ++k)
+          reaches = slot_of[t + 1][f.moves[t].branches[k].to] >= 0;
+      if (reaches) slot_of[t][i] = (*useful)[t]++;
+    }
+  }
+  return slot_of;
+}
+
 }  // namespace
 
 Diagnosis diagnose(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
@@ -180,86 +258,11 @@ Diagnosis diagnose(const Domain& d, const FailureModel& m, const Belief& b, cons
   out.perceived = stateFromPercepts(d, percepts);
   if (b.worlds.empty()) return out;
   const PerceptMatcher matcher(d, percepts);
-  const size_t n = plan.size();
-
-  // States from which no leaf can agree with the percepts are dropped.
-  const SettledFilter settled(d, plan, matcher);
-  auto viable = [&](const auto& s, size_t depth) { return settled.viable(s, depth); };
-
-  // Forward: the distinct states of each depth with their mass and the
-  // branches between them (the states themselves are not kept: a history
-  // is replayed from its outcome indices). Of the last depth only the
-  // states that agree with the percepts are kept.
-  StateLayer layer, next;
-  std::vector<int> sizes;  // distinct states per depth
-  std::vector<Transitions> moves(n);
-  std::vector<double> mass, next_mass;
-  std::vector<Entry> worlds;
-  layer.reset(b.worlds[0].first, static_cast<int>(b.worlds.size()));
-  for (int w = 0; w < static_cast<int>(b.worlds.size()); ++w) {
-    if (!(b.worlds[w].second > 0) || !viable(b.worlds[w].first, 0)) continue;
-    const int node = layer.intern(b.worlds[w].first);
-    if (node == static_cast<int>(mass.size())) mass.push_back(0);
-    mass[node] += b.worlds[w].second;
-    worlds.push_back({b.worlds[w].second, w, node, 0, 0, 0});
-  }
-  sizes.push_back(layer.size());
-  std::vector<char> agrees;
-  if (n == 0) {
-    State s = layer.shape();
-    for (int i = 0; i < layer.size(); ++i) {
-      layer.load(i, &s);
-      agrees.push_back(matcher.matches(s));
-    }
-  }
-  for (size_t t = 0; t < n; ++t) {
-    Transitions& mv = moves[t];
-    mv.offsets.assign(layer.size() + 1, 0);
-    mv.branches.reserve(static_cast<size_t>(layer.size()) * 2);
-    next_mass.clear();
-    auto record = [&](int from, int j, const Outcome& o, int to) {
-      if (to == static_cast<int>(next_mass.size())) next_mass.push_back(0);
-      next_mass[to] += mass[from] * o.p;
-      mv.branches.push_back(
-          {o.p, to, static_cast<int16_t>(j), !o.success, o.exogenous.type != ExogenousType::kNone});
-      mv.offsets[from + 1] = static_cast<int>(mv.branches.size());
-    };
-    const bool last = t + 1 == n;
-    expandLayer(
-        d, m, layer, plan[t], &next,
-        [&](const PackedState& s, int, const Outcome&) {
-          return last ? matcher.matches(s) : viable(s, t + 1);
-        },
-        record);
-    if (last) agrees.assign(next.size(), 1);
-    for (size_t i = 0; i + 1 < mv.offsets.size(); ++i)
-      mv.offsets[i + 1] = std::max(mv.offsets[i + 1], mv.offsets[i]);
-    std::swap(layer, next);
-    std::swap(mass, next_mass);
-    sizes.push_back(layer.size());
-  }
-  bool any = false;
-  for (size_t i = 0; i < agrees.size(); ++i)
-    if (agrees[i]) {
-      out.evidence += mass[i];
-      any = true;
-    }
-  if (!any) return out;
-
-  // Backward: the states from which some agreeing leaf is reachable.
-  // A useful state gets a number in its depth (slot_of), others -1.
-  std::vector<std::vector<int32_t>> slot_of(n + 1);
-  std::vector<int> useful(n + 1, 0);
-  for (size_t t = n + 1; t-- > 0;) {
-    slot_of[t].assign(sizes[t], -1);
-    for (int i = 0; i < sizes[t]; ++i) {
-      bool reaches = t == n ? agrees[i] != 0 : false;
-      if (t < n)
-        for (int k = moves[t].offsets[i]; k < moves[t].offsets[i + 1] && !reaches; ++k)
-          reaches = slot_of[t + 1][moves[t].branches[k].to] >= 0;
-      if (reaches) slot_of[t][i] = useful[t]++;
-    }
-  }
+  const Forward f = forwardPass(d, m, b, plan, matcher);
+  if (f.last.size() == 0) return out;  // unexplained
+  for (double p : f.mass) out.evidence += p;
+  std::vector<int> useful;
+  const auto slot_of = usefulStates(f, &useful);
 
   // Viterbi over the useful states: the preferred leaf, and the k+1 most
   // probable ones for the alternatives (one table when the preference is map).
@@ -269,10 +272,10 @@ Diagnosis diagnose(const Domain& d, const FailureModel& m, const Belief& b, cons
   if (preference == Preference::kPaper && k > 0) tracks.emplace_back(Preference::kMap, k + 1);
   for (auto& tr : tracks) {
     tr.begin(useful[0]);
-    for (auto& e : worlds)
+    for (auto& e : f.worlds)
       if (slot_of[0][e.node] >= 0) tr.offer(e, slot_of[0][e.node]);
     tr.end();
-    for (size_t t = 0; t < n; ++t) tr.step(moves[t], slot_of[t + 1], useful[t + 1]);
+    for (size_t t = 0; t < plan.size(); ++t) tr.step(f.moves[t], slot_of[t + 1], useful[t + 1]);
   }
 
   auto explanation = [&](const Track& tr, int r) {
@@ -287,8 +290,8 @@ Diagnosis diagnose(const Domain& d, const FailureModel& m, const Belief& b, cons
   out.best = explanation(tracks.front(), best);
   out.explained = explainedSituation(b.worlds[out.best.world].first, out.best.event);
   const int node = tracks.front().final(best).node;
-  out.state = layer.state(node);
-  out.state_posterior = mass[node] / out.evidence;
+  out.state = f.last.state(node);
+  out.state_posterior = f.mass[node] / out.evidence;
   const Track& alt = tracks.back();
   for (int r : alt.best(static_cast<size_t>(k) + 1)) {
     Explanation x = explanation(alt, r);
