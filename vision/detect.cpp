@@ -147,6 +147,10 @@ Detections detect(const Cloud& cloud, const std::vector<View>& views, const Scen
       }
       hidden = true;
     }
+    // Hanging under the tool: one payload, whose top the tool may hide.
+    const bool hanging = base.base == Base::kNothing && under_tool;
+    if (hanging)
+      for (int g : ids) orders.push_back({g});
     if (orders.empty()) {
       // Nothing fits: the single geometries nearest the height.
       const double height = cl.zhi - (base.base == Base::kNothing ? cl.zlo : base.z);
@@ -180,7 +184,10 @@ Detections detect(const Cloud& cloud, const std::vector<View>& views, const Scen
       const Geon& geo = geoms[g];
       const std::vector<int> pts =
           levelPoints(b, b + geo.height(), level == 0, level + 1 == levels);
-      GeonFit f = fitPose(geo, positions(pts), awayFromCameras(cloud, pts), b + geo.half[2]);
+      // Hanging, the height comes from the surface too (a round geon's
+      // lowest point is out of sight).
+      GeonFit f = fitPose(geo, positions(pts), awayFromCameras(cloud, pts), b + geo.half[2],
+                          base.base == Base::kNothing && levels == 1);
       memo[key] = f;
       return f;
     };
@@ -208,13 +215,17 @@ Detections detect(const Cloud& cloud, const std::vector<View>& views, const Scen
       det.cost.assign(geoms.size(), kInf);
       const double h = geoms[order[l]].height();
       for (int g : ids)
-        if (std::abs(geoms[g].height() - h) <= o.height_tolerance)
+        if (hanging || std::abs(geoms[g].height() - h) <= o.height_tolerance)
           det.cost[g] = fitAt(l, order.size(), b, g).cost;
       det.geometry = order[l];
       det.shape = geoms[det.geometry].shape;
       det.fit = fitAt(l, order.size(), b, det.geometry);
       det.bottom = b;
       det.top = l + 1 == order.size() ? std::max(cl.zhi, b + h) : b + h;
+      if (base.base == Base::kNothing && order.size() == 1) {
+        det.bottom = det.fit.centre[2] - h / 2;
+        det.top = det.fit.centre[2] + h / 2;
+      }
       det.base = l == 0 ? base.base : Base::kDetection;
       det.below = l == 0 ? base.below : static_cast<int>(out.objects.size()) - 1;
       det.bottom_hidden = l == 0 && hidden;

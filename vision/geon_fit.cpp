@@ -37,7 +37,7 @@ std::optional<cv::Vec2d> circleCentre(const std::vector<cv::Vec3d>& pts) {
 // moved away from the cameras (they see the near side); for a round geon,
 // the centre of the circle through them.
 GeonFit fitPose(const Geon& g, const std::vector<cv::Vec3d>& pts, const cv::Vec2d& away,
-                double centre_z) {
+                double centre_z, bool fit_z) {
   cv::Vec3d mean(0, 0, 0);
   for (const auto& p : pts) mean += p;
   if (!pts.empty()) mean *= 1.0 / pts.size();
@@ -56,7 +56,7 @@ GeonFit fitPose(const Geon& g, const std::vector<cv::Vec3d>& pts, const cv::Vec2
       GeonFit start;
       start.centre = {s[0], s[1], centre_z};
       start.yaw = yaw + turn;
-      GeonFit f = fitGeon(g, pts, start, false);
+      GeonFit f = fitGeon(g, pts, start, fit_z);
       if (f.cost < best.cost) best = f;
     }
   return best;

@@ -14,8 +14,9 @@ namespace pegaso::vision {
 // horizontal direction from the cameras to the points, which see the near
 // side) times most of g's footprint radius; for a round geon, the centre
 // of the circle through the points.
+// With fit_z the height is fitted too, from centre_z.
 GeonFit fitPose(const Geon& g, const std::vector<cv::Vec3d>& pts, const cv::Vec2d& away,
-                double centre_z);
+                double centre_z, bool fit_z = false);
 
 // Whether most of the top face of g at pose f (top at height `top`) is
 // covered by the points: nothing stands on it.

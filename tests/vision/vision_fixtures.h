@@ -1,0 +1,81 @@
+// What the rendered vision tests share: a scenario's world, settled, with
+// its renderer and perceiver; the shipped scenarios; scenes built in code.
+#pragma once
+
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "bench/perceive_scene.h"
+#include "bench/scenario_yaml.h"
+#include "sim/renderer.h"
+#include "sim/world.h"
+#include "vision/perceiver.h"
+
+namespace pegaso::vision::testing {
+
+// A world of scenario `s` (ground payloads placed by `seed`), settled.
+struct Rig {
+  explicit Rig(Scenario scenario, uint64_t seed = 1)
+      : s(std::move(scenario)),
+        world(s, seed),
+        renderer(world.model()),
+        perceiver(visionScene(s, world)) {
+    world.settle();
+  }
+  // The scenario's cameras now; with rng, its sensor noise from that stream.
+  std::vector<View> views(std::mt19937_64* rng = nullptr) {
+    return renderViews(renderer, world, s, rng);
+  }
+  Perception perceive(const State* belief) { return perceiver.perceive(views(), belief); }
+
+  Scenario s;
+  sim::World world;
+  sim::Renderer renderer;
+  Perceiver perceiver;
+};
+
+// Every scenario shipped in scenarios/, in name order.
+inline std::vector<std::filesystem::path> shippedScenarios() {
+  std::vector<std::filesystem::path> out;
+  for (const auto& e : std::filesystem::directory_iterator(PEGASO_SOURCE_DIR "/scenarios"))
+    if (e.path().extension() == ".yaml") out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// Every geon, payload colours of several names (white among them), and one
+// colour on two geometries of different heights stacked.
+inline Scenario geonScenario() {
+  return loadScenarioText(R"(
+name: geons
+world:
+  pallet: {at: [0.50, 0.00], size: [0.70, 0.60]}
+  landmarks:
+    - {name: l1, at: [0.40, -0.20]}
+    - {name: l2, at: [0.40,  0.00]}
+    - {name: l3, at: [0.40,  0.20]}
+    - {name: l4, at: [0.60, -0.10]}
+    - {name: l5, at: [0.60,  0.10]}
+  payloads:
+    - {name: p1, shape: sphere,    size: [0.025],               color: green,   mass: 0.2}
+    - {name: p2, shape: ellipsoid, size: [0.035, 0.025, 0.02],  color: yellow,  mass: 0.2}
+    - {name: p3, shape: box,       size: [0.03, 0.02, 0.015],   color: magenta, mass: 0.2}
+    - {name: p4, shape: cylinder,  size: [0.02, 0.03],          color: cyan,    mass: 0.2}
+    - {name: p5, shape: box,       size: [0.025, 0.025, 0.025], color: orange,  mass: 0.2}
+    - {name: p6, shape: cylinder,  size: [0.025, 0.02],         color: orange,  mass: 0.2}
+    - {name: p7, shape: box,       size: [0.02, 0.02, 0.02],    color: white,   mass: 0.2}
+initial:
+  l1: [p1]
+  l2: [p3, p4]
+  l3: [p2]
+  l4: [p5, p6]
+  ground: [p7]
+goal:
+  towers: {l5: [p5]}
+)",
+                          PEGASO_SOURCE_DIR "/scenarios/geons_test.yaml");
+}
+
+}  // namespace pegaso::vision::testing
