@@ -14,16 +14,16 @@ struct Mass {
   double p = 0, count = 0, best = 0;
 };
 
-// The forward pass: every layer but the last is merged over distinct
-// states; the branches of the last action are handed to
-// onLeaf(mass of the leaf, its count, its best, its state) without merging,
-// since only sums over them are asked. A leaf here is a merged history
-// class; summing them is exact. A state that holds a payload no later
-// moveTo puts down can do nothing more (every later action is impossible:
-// forced failures of probability 1, no exogenous action), so it is handed
-// to onLeaf at once instead of being carried to the last layer.
-// Only states for which viable(state, depth) holds are carried on (their
-// dropped subtrees are not handed to onLeaf).
+// The forward pass over the event tree, merged over the distinct states of
+// each depth. Its leaves go to onLeaf(mass, state): the probability of the
+// histories that reach the state, their number and the largest of them. A
+// state may be reported several times; only sums and maxima are asked of
+// them, so that is exact:
+// - the branches of the last action are reported without merging;
+// - a state holding a payload that no later moveTo puts down can do nothing
+//   more (every later action is a forced failure of probability 1, with no
+//   exogenous action): it is reported at once;
+// - a state for which viable(state, depth) fails is dropped with its subtree.
 template <class V, class F>
 void forward(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan, V&& viable,
              F&& onLeaf) {
