@@ -157,6 +157,22 @@ bool could(const Domain& d, const State& s, const Step& step, const Step* after)
   return rowPossible(d, s, after->action, step.exogenous);
 }
 
+double stepProbability(const Domain& d, const FailureModel& m, const State& s0, const Event& e,
+                       const Step& next) {
+  const State s = stateAfter(d, s0, e);
+  if (next.control) {
+    const double p = m.successProbability(d, s, next.action);
+    return next.success ? p : 1 - p;
+  }
+  if (e.empty() || !could(d, s, next, &e.back())) return 0;
+  // The row's share of the failure: its outcome's mass over P(<0,a>).
+  const Action& a = e.back().action;
+  const double failure = 1 - m.successProbability(d, s, a);
+  for (const Outcome& o : m.outcomes(d, s, a))
+    if (!o.success && o.exogenous == next.exogenous) return o.p / failure;
+  return 0;
+}
+
 double leafProbability(const Domain& d, const FailureModel& m, const State& s0, const Event& e) {
   State s = s0;
   std::vector<Outcome> outs;

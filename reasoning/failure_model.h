@@ -68,6 +68,13 @@ void applyOutcome(const Domain& d, State& s, const Action& a, const Outcome& o);
 // A failure is always possible (forced when Poss does not hold).
 bool could(const Domain& d, const State& s, const Step& step, const Step* after = nullptr);
 
+// P(next | e) for an event e from s0: for a control step <v,a>, P(<1,a> | e)
+// or its complement; for an exogenous step, its row's mass when e ends with
+// a genuine failure whose row allows it, else 0. ("none" after a genuine
+// failure has the rest of the mass: 1 minus the rows that apply.)
+double stepProbability(const Domain& d, const FailureModel& m, const State& s0, const Event& e,
+                       const Step& next);
+
 // P(e) of a complete event e from s0 (a leaf: each control step followed by
 // at most one exogenous step, "none" where there is none). 0 when e is no
 // leaf with positive probability.

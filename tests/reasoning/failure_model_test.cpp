@@ -153,6 +153,22 @@ TEST_F(FailureModelTest, CouldFollowsPossAndTheRows) {
   EXPECT_FALSE(could(d, at_p2, Step::nature(Exogenous::slip())));
 }
 
+TEST_F(FailureModelTest, StepProbabilityGivenTheEventSoFar) {
+  State s0 = stacked();
+  Event e = parseEvent(d, "<1,goTo(p2)>; <0,grasp(p2)>");
+  EXPECT_DOUBLE_EQ(stepProbability(d, m, s0, {}, Step::ok(Action::goTo(p2))), 0.95);
+  EXPECT_DOUBLE_EQ(stepProbability(d, m, s0, {}, Step::failed(Action::goTo(p2))), 1 - 0.95);
+  EXPECT_DOUBLE_EQ(stepProbability(d, m, s0, {}, Step::ok(Action::grasp(p2))), 0.0);
+  EXPECT_NEAR(stepProbability(d, m, s0, e, Step::nature(Exogenous::fall(p2))), 0.6, 1e-15);
+  EXPECT_NEAR(stepProbability(d, m, s0, e, Step::nature(Exogenous::shift(p2, l3))), 0.05, 1e-15);
+  EXPECT_EQ(stepProbability(d, m, s0, e, Step::nature(Exogenous::slip())), 0.0);
+  // After a success, or a forced failure, nature does nothing.
+  Event ok = parseEvent(d, "<1,goTo(p2)>");
+  EXPECT_EQ(stepProbability(d, m, s0, ok, Step::nature(Exogenous::slip())), 0.0);
+  Event forced = parseEvent(d, "<0,grasp(p2)>");
+  EXPECT_EQ(stepProbability(d, m, s0, forced, Step::nature(Exogenous::fall(p2))), 0.0);
+}
+
 TEST_F(FailureModelTest, LeafProbabilityMultipliesTheSteps) {
   State s0 = stacked();
   Event e = parseEvent(d, "<1,goTo(p2)>; <0,grasp(p2)>; fall(p2); <0,moveTo(p2,l2)>; <1,goTo(l0)>");
