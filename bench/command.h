@@ -21,5 +21,6 @@ void addEp(CLI::App& app, Runner* selected);
 void addDiagnose(CLI::App& app, Runner* selected);
 void addTasks(CLI::App& app, Runner* selected);
 void addPerceive(CLI::App& app, Runner* selected);
+void addExec(CLI::App& app, Runner* selected);
 
 }  // namespace pegaso::cli

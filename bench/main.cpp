@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   cli::addDiagnose(app, &selected);
   cli::addTasks(app, &selected);
   cli::addPerceive(app, &selected);
+  cli::addExec(app, &selected);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
