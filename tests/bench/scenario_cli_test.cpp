@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <sstream>
 #include <string>
 
@@ -82,8 +81,11 @@ TEST(CheckCommand, EveryBadFileExitsTwoWithFileAndLine) {
     // One line: "pegaso: FILE:LINE: message".
     std::string prefix = "pegaso: " + f.string() + ":";
     ASSERT_EQ(r.err.rfind(prefix, 0), 0u) << r.err;
-    EXPECT_TRUE(std::regex_match(r.err.substr(prefix.size()), std::regex("[1-9][0-9]*: [^\n]+\n")))
-        << r.err;
+    std::string rest = r.err.substr(prefix.size());
+    size_t digits = rest.find_first_not_of("0123456789");
+    ASSERT_TRUE(digits > 0 && digits != std::string::npos) << r.err;
+    EXPECT_EQ(rest.compare(digits, 2, ": "), 0) << r.err;
+    EXPECT_EQ(rest.find('\n'), rest.size() - 1) << r.err;
   }
 }
 
