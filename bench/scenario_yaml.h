@@ -20,8 +20,8 @@ Scenario loadScenarioText(const std::string& yaml, const std::filesystem::path& 
 std::string dumpScenarioYaml(const Scenario& s);
 
 // The one place where a scenario's task library is checked (spec/scenario.md,
-// "Validation"): it must exist and be a file. `line` is the line of the
-// scenario that names it, for the message.
+// "Validation"): it must exist and parse (golog.md). `line` is the line of
+// the scenario that names it, for the message when the file is missing.
 void validateTaskFile(const Scenario& s, int line);
 
 }  // namespace pegaso
