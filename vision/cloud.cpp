@@ -72,7 +72,11 @@ std::vector<std::vector<int>> clusterPoints(const Cloud& cloud, uint8_t color, d
   std::vector<int> slot_cell(size, -1);
   std::vector<int64_t> cells;
   auto slotOf = [&](int64_t k) {
-    size_t h = static_cast<size_t>((k * 0x9E3779B97F4A7C15ull) >> 20) & (size - 1);
+    // Every bit of the key mixed into the low ones (MurmurHash3's finaliser).
+    uint64_t m = static_cast<uint64_t>(k);
+    m = (m ^ (m >> 33)) * 0xff51afd7ed558ccdull;
+    m = (m ^ (m >> 33)) * 0xc4ceb9fe1a85ec53ull;
+    size_t h = static_cast<size_t>(m ^ (m >> 33)) & (size - 1);
     while (table[h] != kEmpty && table[h] != k) h = (h + 1) & (size - 1);
     return h;
   };

@@ -8,6 +8,9 @@
 namespace pegaso::vision {
 namespace {
 
+// A mean distance of the points to the surface this small is a fit (m).
+constexpr double kGoodFit = 0.0003;
+
 // The turn of the points' footprint (minimum-area rectangle), radians.
 double footprintYaw(const std::vector<cv::Vec3d>& pts) {
   if (pts.size() < 5) return 0;
@@ -33,17 +36,13 @@ std::optional<cv::Vec2d> circleCentre(const std::vector<cv::Vec3d>& pts) {
 
 }  // namespace
 
-// Fits g to a level's points from several starts: their mean; the mean
-// moved away from the cameras (they see the near side); for a round geon,
-// the centre of the circle through them.
 GeonFit fitPose(const Geon& g, const std::vector<cv::Vec3d>& pts, const cv::Vec2d& away,
                 double centre_z, bool fit_z) {
   cv::Vec3d mean(0, 0, 0);
   for (const auto& p : pts) mean += p;
   if (!pts.empty()) mean *= 1.0 / pts.size();
-  std::vector<cv::Vec2d> starts{{mean[0], mean[1]}};
   const double reach = 0.6 * std::hypot(g.half[0], g.half[1]);
-  starts.push_back(cv::Vec2d(mean[0], mean[1]) + reach * away);
+  std::vector<cv::Vec2d> starts{cv::Vec2d(mean[0], mean[1]) + reach * away, {mean[0], mean[1]}};
   if (!g.hasYaw())
     if (auto c = circleCentre(pts);
         c && std::hypot((*c)[0] - mean[0], (*c)[1] - mean[1]) < 2 * reach)
@@ -58,6 +57,8 @@ GeonFit fitPose(const Geon& g, const std::vector<cv::Vec3d>& pts, const cv::Vec2
       start.yaw = yaw + turn;
       GeonFit f = fitGeon(g, pts, start, fit_z);
       if (f.cost < best.cost) best = f;
+      // The points lie on its surface: no other start can do much better.
+      if (best.cost < kGoodFit) return best;
     }
   return best;
 }

@@ -10,10 +10,10 @@
 namespace pegaso::vision {
 
 // The best pose of g for the points, its centre at height centre_z, from
-// several starts: the points' mean; the mean moved by `away` (the mean
-// horizontal direction from the cameras to the points, which see the near
-// side) times most of g's footprint radius; for a round geon, the centre
-// of the circle through the points.
+// several starts, until one fits well: the points' mean moved by `away`
+// (the mean horizontal direction from the cameras to the points, which see
+// the near side) times most of g's footprint radius; their mean; for a
+// round geon, the centre of the circle through the points.
 // With fit_z the height is fitted too, from centre_z.
 GeonFit fitPose(const Geon& g, const std::vector<cv::Vec3d>& pts, const cv::Vec2d& away,
                 double centre_z, bool fit_z = false);
