@@ -22,7 +22,7 @@ struct ArmMotion {
 
 struct TrackingOptions {
   // The reference is updated every this many physics steps.
-  int control_period = 5;
+  int control_period = 10;
   // After the last waypoint, hold until every joint is this close (rad) and
   // this slow (rad/s), for at most max_hold seconds.
   double tolerance = 0.004;
