@@ -3,54 +3,23 @@
 // shipped scenarios pass, and their resolved form loads to the same scenario.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 
 #include "bench/scenario_yaml.h"
 #include "reasoning/error.h"
+#include "tests/bench/cli_runner.h"
 
 namespace pegaso {
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
-
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string readAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string shellQuote(const std::string& s) { return "'" + s + "'"; }
-
-// Runs the built `pegaso` with `args`, capturing stdout, stderr and the exit code.
-Result pegaso(const std::string& args) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  fs::path dir = fs::path(::testing::TempDir()) /
-                 ("pegaso_cli_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  std::string cmd = shellQuote(PEGASO_BIN) + " " + args + " >" +
-                    shellQuote((dir / "out").string()) + " 2>" + shellQuote((dir / "err").string());
-  int status = std::system(cmd.c_str());
-  Result r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = readAll(dir / "out");
-  r.err = readAll(dir / "err");
-  fs::remove_all(dir);
-  return r;
-}
+using testing_cli::pegaso;
+using testing_cli::Result;
+using testing_cli::shellQuote;
 
 std::vector<fs::path> badFiles() {
   std::vector<fs::path> files;

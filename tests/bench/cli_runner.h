@@ -1,0 +1,57 @@
+// Runs the built `pegaso` as a user does, for the CLI tests of bench/.
+#pragma once
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace pegaso::testing_cli {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+inline std::string readAll(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+inline std::string shellQuote(const std::string& s) { return "'" + s + "'"; }
+
+// A fresh folder for the current test, removed by the caller when done.
+inline fs::path testDir(const std::string& what) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  fs::path dir = fs::path(::testing::TempDir()) /
+                 ("pegaso_" + what + "_" + std::string(info->test_suite_name()) + "_" +
+                  std::string(info->name()) + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// Runs `pegaso args`, capturing stdout, stderr and the exit code.
+inline Result pegaso(const std::string& args) {
+  fs::path dir = testDir("cli");
+  std::string cmd = shellQuote(PEGASO_BIN) + " " + args + " >" +
+                    shellQuote((dir / "out").string()) + " 2>" + shellQuote((dir / "err").string());
+  int status = std::system(cmd.c_str());
+  Result r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = readAll(dir / "out");
+  r.err = readAll(dir / "err");
+  fs::remove_all(dir);
+  return r;
+}
+
+}  // namespace pegaso::testing_cli
