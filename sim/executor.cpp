@@ -48,7 +48,7 @@ TrackingResult track(World& w, const ArmMotion& m, const TrackingOptions& o) {
     reference(m, t + 0.5 * o.control_period * dt, q, dq);
     for (int j = 0; j < kArmJoints; ++j) ctrl[j] = q[j] + lead[j] * dq[j];
     w.setArmTarget(ctrl);
-    w.step(o.control_period);
+    w.advance(o.control_period);  // only joint values are read until the end
     r.steps += o.control_period;
   }
   // Hold at the end until the arm is there and at rest.
@@ -70,10 +70,11 @@ TrackingResult track(World& w, const ArmMotion& m, const TrackingOptions& o) {
       r.converged = false;
       break;
     }
-    w.step(o.control_period);
+    w.advance(o.control_period);
     held += o.control_period;
   }
   r.steps += held;
+  w.sync();
   if (m.after == GripperAction::kEngage) w.engageGrasp(m.payload);
   if (m.after == GripperAction::kRelease) {
     w.releaseGrasp();

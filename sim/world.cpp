@@ -29,17 +29,23 @@ World::World(const Scenario& s, uint64_t seed)
   for (int j = 0; j < kArmJoints; ++j) bias_[j] = data_->qfrc_bias[index_.arm_dof[j]];
 }
 
-void World::step(int n) {
+void World::advance(int n) {
   mjModel* m = model_.get();
   mjData* d = data_.get();
   // The compensation of each step is the bias mj_step computed for the
   // state before the previous one (a 2 ms lag), never the one mj_forward
-  // below recomputes: how step() calls are split does not change physics.
+  // in sync() recomputes: how steps are split, and whether sync() runs in
+  // between, does not change physics.
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < kArmJoints; ++j) d->qfrc_applied[index_.arm_dof[j]] = bias_[j];
     mj_step(m, d);
     for (int j = 0; j < kArmJoints; ++j) bias_[j] = d->qfrc_bias[index_.arm_dof[j]];
   }
+}
+
+void World::sync() {
+  mjModel* m = model_.get();
+  mjData* d = data_.get();
   // mj_forward rewrites the solver's warm start and renormalises the free
   // joints' quaternions in qpos (MuJoCo 2.2.2), which the next mj_step does
   // again, not bit for bit idempotently: keep both as mj_step left them.

@@ -45,7 +45,18 @@ class World {
   // position-controlled arm's controller would. Afterwards data() is current
   // (mj_forward): poses and contacts match qpos. Splitting n into several
   // calls gives the same trajectory, bit for bit.
-  void step(int n = 1);
+  void step(int n = 1) {
+    advance(n);
+    sync();
+  }
+  // The same n steps without the final mj_forward: qpos, qvel and ctrl are
+  // current, poses and contacts are one step old. The same trajectory as
+  // step(n) (the forward changes nothing the next step uses), for loops
+  // that read only joint positions and velocities.
+  void advance(int n);
+  // mj_forward, keeping the warm start and qpos as mj_step left them:
+  // poses and contacts match qpos.
+  void sync();
   // kSettleSteps steps, letting the payloads come to rest.
   void settle() { step(kSettleSteps); }
   // True when physics can no longer be trusted: it diverged (a bad

@@ -94,11 +94,29 @@ TEST(World, NoRoomForGroundPayloadsIsBadInput) {
 }
 
 TEST(World, SteppingIsDeterministicAndIndependentOfHowItIsSplit) {
-  World a(testing::mixedScenario(), 3), b(testing::mixedScenario(), 3);
-  a.step(200);
+  World a(testing::mixedScenario(), 3), b(testing::mixedScenario(), 3),
+      c(testing::mixedScenario(), 3);
+  // The arm is sent somewhere halfway, so the servos and contacts work.
+  std::array<double, kArmJoints> target{0.3, -0.4, 0.2, 0.5, -0.1, 0.3, 0.2};
+  a.step(100);
+  a.setArmTarget(target);
+  a.step(100);
   b.step(50);
-  b.step(150);
-  for (int i = 0; i < a.model()->nq; ++i) EXPECT_EQ(a.data()->qpos[i], b.data()->qpos[i]) << i;
+  b.step(50);
+  b.setArmTarget(target);
+  b.step(100);
+  // Without the forward pass in between (what the executor's loops do).
+  for (int i = 0; i < 10; ++i) c.advance(10);
+  c.setArmTarget(target);
+  c.advance(70);
+  c.advance(30);
+  c.sync();
+  for (int i = 0; i < a.model()->nq; ++i) {
+    EXPECT_EQ(a.data()->qpos[i], b.data()->qpos[i]) << i;
+    EXPECT_EQ(a.data()->qpos[i], c.data()->qpos[i]) << i;
+  }
+  for (int i = 0; i < a.model()->nv; ++i) EXPECT_EQ(a.data()->qvel[i], c.data()->qvel[i]) << i;
+  for (int i = 0; i < 3 * a.model()->nbody; ++i) EXPECT_EQ(a.data()->xpos[i], c.data()->xpos[i]);
 }
 
 TEST(World, EngagedGraspCarriesThePayloadWithoutAJump) {
