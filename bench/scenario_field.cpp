@@ -75,6 +75,13 @@ int lineOf(const YAML::Node& n, int fallback) {
   return line >= 0 ? line + 1 : fallback;
 }
 
+std::pair<int, int> Field::textStart() const {
+  const YAML::Mark m = node_.Mark();
+  if (m.line < 0) return {line_, 1};
+  // yaml-cpp tags a quoted scalar "!" and a plain one "?".
+  return {m.line + 1, m.column + 1 + (node_.Tag() == "!" ? 1 : 0)};
+}
+
 void Field::fail(const std::string& message) const {
   throw InputError(path_.empty() ? message : path_ + ": " + message, *file_, line_);
 }

@@ -19,6 +19,10 @@ class Field {
       : node_(std::move(node)), file_(file), line_(line), path_(std::move(path)) {}
 
   int line() const { return line_; }
+  // Where a scalar's text starts in the file: 1-based line and column,
+  // past the opening quote of a quoted scalar (a position inside a one-line
+  // scalar is then that column plus its offset).
+  std::pair<int, int> textStart() const;
   const std::string& path() const { return path_; }
   const std::string& file() const { return *file_; }
   // Throws InputError("<path>: message") at this field's line.

@@ -7,6 +7,7 @@
 
 #include "bench/scenario_field.h"
 #include "bench/scenario_validate.h"
+#include "controller/golog_goal.h"
 #include "controller/golog_parser.h"
 #include "reasoning/domain.h"
 #include "reasoning/error.h"
@@ -79,6 +80,7 @@ class Parser {
     if (auto* f = find(top, "sim")) sim(*f);
     validateScenario(s_, src_);
     validateTaskFile(s_, tasks_line);
+    if (!s_.goal_formula.empty()) validateGoalFormula(s_, formula_at_);
     return std::move(s_);
   }
 
@@ -185,7 +187,10 @@ class Parser {
     auto* formula = find(e, "formula");
     if (!t && !formula) f.fail("a goal has exactly one of towers, formula; got neither");
     if (t && formula) formula->fail("a goal has exactly one of towers, formula; got both");
-    if (formula) s_.goal_formula = nonEmpty(*formula);
+    if (formula) {
+      s_.goal_formula = nonEmpty(*formula);
+      formula_at_ = formula->textStart();
+    }
     if (t) {
       src_.goal = towers(*t, nullptr);
       if (src_.goal.empty()) t->fail("a goal needs at least one tower");
@@ -299,6 +304,7 @@ class Parser {
 
   Scenario s_;
   ScenarioSource src_;
+  std::pair<int, int> formula_at_{1, 1};  // where goal.formula's text starts
 };
 
 }  // namespace
@@ -323,6 +329,15 @@ Scenario loadScenario(const std::filesystem::path& file) {
   std::ostringstream text;
   text << in.rdbuf();
   return loadScenarioText(text.str(), file);
+}
+
+void validateGoalFormula(const Scenario& s, std::pair<int, int> text_start) {
+  try {
+    golog::parseFormula(s.goal_formula, Domain::fromScenario(s), s.file,
+                        golog::Pos{text_start.first, text_start.second});
+  } catch (const InputError& e) {
+    throw InputError("goal.formula: " + e.message(), e.file(), e.line(), e.column());
+  }
 }
 
 void validateTaskFile(const Scenario& s, int line) {

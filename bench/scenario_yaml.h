@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 
 #include "reasoning/scenario.h"
 
@@ -23,5 +24,8 @@ std::string dumpScenarioYaml(const Scenario& s);
 // "Validation"): it must exist and parse (golog.md). `line` is the line of
 // the scenario that names it, for the message when the file is missing.
 void validateTaskFile(const Scenario& s, int line);
+// goal.formula in the task language (golog.md); text_start is where its text
+// starts in the scenario file (line, column), for the message.
+void validateGoalFormula(const Scenario& s, std::pair<int, int> text_start);
 
 }  // namespace pegaso

@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -53,6 +54,9 @@ TEST(CheckCommand, EveryBadFileExitsTwoWithFileAndLine) {
     std::string rest = r.err.substr(prefix.size());
     size_t digits = rest.find_first_not_of("0123456789");
     ASSERT_TRUE(digits > 0 && digits != std::string::npos) << r.err;
+    // A goal formula's error also has its column: FILE:LINE:COLUMN: message.
+    if (rest[digits] == ':' && std::isdigit(static_cast<unsigned char>(rest[digits + 1])))
+      digits = rest.find_first_not_of("0123456789", digits + 1);
     EXPECT_EQ(rest.compare(digits, 2, ": "), 0) << r.err;
     EXPECT_EQ(rest.find('\n'), rest.size() - 1) << r.err;
   }

@@ -98,6 +98,8 @@ const Rule kRules[] = {
     {"goal_both", 21, {"exactly one of towers, formula", "both"}},
     {"goal_neither", 19, {"exactly one of towers, formula", "neither"}},
     {"goal_empty_tower", 20, {"goal tower on l4 is empty"}},
+    {"goal_formula_syntax", 20, {"goal.formula: ", "expected a variable or an object"}},
+    {"goal_formula_unknown", 20, {"goal.formula: ", "unknown variable or object 'p9'"}},
     // Types.
     {"type_number_for_list", 8, {"world.landmarks[1].at", "list of 2 numbers", "\"0.45\""}},
     {"type_list_for_number", 13, {"mass", "expected a number", "a list"}},
@@ -135,7 +137,10 @@ TEST_P(ScenarioValidation, RejectsWithFileLineAndReason) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), file);
     EXPECT_EQ(e.line(), rule.line) << e.what();
-    EXPECT_THAT(e.what(), HasSubstr(file + ":" + std::to_string(rule.line) + ": "));
+    // "file:line: message", or "file:line:column: message" for a formula.
+    const std::string at = file + ":" + std::to_string(rule.line) + ":";
+    EXPECT_THAT(e.what(),
+                HasSubstr(e.column() > 0 ? at + std::to_string(e.column()) + ": " : at + " "));
     for (const auto& w : rule.words) EXPECT_THAT(e.message(), HasSubstr(w));
   }
 }
@@ -151,6 +156,18 @@ TEST(ScenarioValidationData, EveryBadFileHasItsRule) {
   for (auto& e : std::filesystem::directory_iterator(data)) {
     if (e.path().extension() != ".yaml") continue;
     EXPECT_TRUE(rules.count(e.path().stem().string())) << e.path();
+  }
+}
+
+// A goal formula's error is placed at its column in the scenario file:
+// `  formula: "on(p1, l3) & on(p9, p1)"`, the text from column 13, p9 at 29.
+TEST(ScenarioValidationData, GoalFormulaErrorAtItsColumn) {
+  try {
+    loadScenario(badFile("goal_formula_unknown"));
+    ADD_FAILURE() << "an unknown object in the goal formula was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 20);
+    EXPECT_EQ(e.column(), 29) << e.what();
   }
 }
 
