@@ -75,8 +75,8 @@ TEST(EpCommand, PrintsTheEpAndLeavesTheLibraryComputes) {
 }
 
 TEST(EpCommand, GoalAsStateAndAsFormulaAgree) {
-  auto state = jsonOf(pegaso(run("ep", "--plan " + shellQuote(kPick) + " --json --goal " +
-                                           shellQuote(kPicked))));
+  auto state = jsonOf(
+      pegaso(run("ep", "--plan " + shellQuote(kPick) + " --json --goal " + shellQuote(kPicked))));
   auto formula = jsonOf(pegaso(
       run("ep", "--plan " + shellQuote(kPick) + " --json --goal " + shellQuote("on(p3,l3)"))));
   // The state's On atoms include on(p3,l3) and the others' untouched
@@ -102,8 +102,7 @@ TEST(DiagnoseCommand, TheIdealOutcomeIsExplainedBySuccess) {
                                              shellQuote(kPicked) + " --json")));
   EXPECT_EQ(j["consistent"], true);
   EXPECT_EQ(j["history"], toStrings(w.d, g.best.event));
-  EXPECT_EQ(j["history"],
-            nlohmann::json({"<1,goTo(p3)>", "<1,grasp(p3)>", "<1,moveTo(p3,l3)>"}));
+  EXPECT_EQ(j["history"], nlohmann::json({"<1,goTo(p3)>", "<1,grasp(p3)>", "<1,moveTo(p3,l3)>"}));
   EXPECT_DOUBLE_EQ(j["probability"].get<double>(), g.best.probability);
   EXPECT_EQ(j["state"], toJson(w.d, observed));
 }
@@ -112,8 +111,8 @@ TEST(DiagnoseCommand, AnImpossibleObservationIsUnexplainedNotAnError) {
   // p3 on the ground with the end effector at p2: no leaf of the plan.
   const std::string fallen =
       R"({"towers": {"l1": ["p1","p2"], "l2": ["p4","p5","p6"]}, "ground": ["p3"], "holding": null, "ee": "p2"})";
-  auto j = jsonOf(pegaso(run(
-      "diagnose", "--plan " + shellQuote(kPick) + " --observed " + shellQuote(fallen) + " --json")));
+  auto j = jsonOf(pegaso(run("diagnose", "--plan " + shellQuote(kPick) + " --observed " +
+                                             shellQuote(fallen) + " --json")));
   EXPECT_EQ(j["consistent"], false);
   EXPECT_EQ(j.count("history"), 0u);
 }
@@ -140,8 +139,7 @@ TEST(TasksCommand, RanksByProgressThenEp) {
   }
   // The first move of the goal: found the p3 tower on l3.
   EXPECT_EQ(is[0]["task"], "found");
-  EXPECT_EQ(is[0]["trace"],
-            nlohmann::json({"goTo(p3)", "grasp(p3)", "moveTo(p3,l3)", "goTo(l0)"}));
+  EXPECT_EQ(is[0]["trace"], nlohmann::json({"goTo(p3)", "grasp(p3)", "moveTo(p3,l3)", "goTo(l0)"}));
 }
 
 TEST(RunCommand, WritesFramesAndTheTrueInitialState) {
@@ -151,8 +149,7 @@ TEST(RunCommand, WritesFramesAndTheTrueInitialState) {
   EXPECT_EQ(j["true_initial_state"], toJson(w.d, w.s0));
   for (const char* f : {"frames/initial_top.png", "frames/initial_side.png"})
     EXPECT_GT(fs::file_size(out / f), 1000u) << f;
-  EXPECT_EQ(nlohmann::json::parse(testing_cli::readAll(out / "report.json"))["scenario"],
-            w.s.name);
+  EXPECT_EQ(nlohmann::json::parse(testing_cli::readAll(out / "report.json"))["scenario"], w.s.name);
   fs::remove_all(out.parent_path());
 }
 
@@ -188,8 +185,8 @@ TEST(ExecCommand, TheHistoryExplainsTheTrueState) {
 
 TEST(ExecCommand, FramesAfterEachAction) {
   fs::path out = testing_cli::testDir("exec") / "out";
-  auto j = jsonOf(pegaso(
-      run("exec", "--plan 'goTo(p3); goTo(l0)' --frames --json --out " + shellQuote(out.string()))));
+  auto j = jsonOf(pegaso(run(
+      "exec", "--plan 'goTo(p3); goTo(l0)' --frames --json --out " + shellQuote(out.string()))));
   EXPECT_EQ(j["frames"], nlohmann::json({"frames/01_top.png", "frames/01_side.png",
                                          "frames/02_top.png", "frames/02_side.png"}));
   for (const auto& f : j["frames"]) EXPECT_GT(fs::file_size(out / f.get<std::string>()), 1000u);
