@@ -5,6 +5,8 @@
 #include <cstdint>
 
 #include "reasoning/error.h"
+#include "reasoning/expected_probability.h"
+#include "reasoning/lumping.h"
 #include "reasoning/state_layer.h"
 
 namespace pegaso {
@@ -172,21 +174,25 @@ Event replay(const Domain& d, const FailureModel& m, const State& s0, const Plan
   return e;
 }
 
-// The forward pass of diagnosis: the distinct states of each depth with
-// their mass and the branches between them (the states themselves are not
-// kept: a history is replayed from its outcome indices). States from which
-// no leaf can agree with the percepts are dropped; of the last depth only
-// the states that agree are kept.
+// The forward pass of diagnosis: the distinct states of each depth, up to
+// a permutation of their dead payloads (lumping.h), with their mass and the
+// branches between them (the states themselves are not kept: a history is
+// replayed from its outcome indices). States from which no leaf can agree
+// with the percepts are dropped; of the last depth only the states that
+// agree are kept.
 struct Forward {
-  StateLayer last;                 // the agreeing states after the plan
-  std::vector<double> mass;        // of each of them
+  StateLayer last;           // the agreeing states after the plan
+  std::vector<double> mass;  // of each of them (of its class)
+  // Per state of the last depth: whether some history reaching it was
+  // relabeled on the way (else its mass is that of the state alone).
+  std::vector<char> mixed;
   std::vector<Entry> worlds;       // the initial worlds kept, as depth-0 prefixes
   std::vector<int> sizes;          // distinct states per depth
   std::vector<Transitions> moves;  // per step
 };
 
 Forward forwardPass(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
-                    const PerceptMatcher& matcher) {
+                    const PerceptMatcher& matcher, const DeadPayloads& dead, int lump_from) {
   const size_t n = plan.size();
   const SettledFilter settled(d, plan, matcher);
   auto keep = [&](const auto& s, size_t depth) {
@@ -197,12 +203,25 @@ Forward forwardPass(const Domain& d, const FailureModel& m, const Belief& b, con
   StateLayer& layer = f.last;
   StateLayer next;
   std::vector<double> next_mass;
+  std::vector<char> next_mixed;
   layer.reset(b.worlds[0].first, static_cast<int>(b.worlds.size()));
+  std::vector<uint64_t> key(layer.width());
+  PackedState packed{reinterpret_cast<int8_t*>(key.data()), layer.shape().numPayloads()};
+  // Lumping costs a walk per successor, and a second pass when the explained
+  // state's node merged relabeled histories: it only pays on large layers,
+  // so it starts with the first layer of lump_from states or more.
+  bool lumping = static_cast<int>(b.worlds.size()) >= lump_from;
   for (int w = 0; w < static_cast<int>(b.worlds.size()); ++w) {
     if (!(b.worlds[w].second > 0) || !keep(b.worlds[w].first, 0)) continue;
-    const int node = layer.intern(b.worlds[w].first);
-    if (node == static_cast<int>(f.mass.size())) f.mass.push_back(0);
+    b.worlds[w].first.pack(packed.bytes);
+    const bool relabeled = lumping && dead.canonicalise(packed, 0);
+    const int node = layer.internPacked(key.data());
+    if (node == static_cast<int>(f.mass.size())) {
+      f.mass.push_back(0);
+      f.mixed.push_back(0);
+    }
     f.mass[node] += b.worlds[w].second;
+    f.mixed[node] |= relabeled;
     f.worlds.push_back({b.worlds[w].second, w, node, 0, 0, 0});
   }
   f.sizes.push_back(layer.size());
@@ -211,20 +230,34 @@ Forward forwardPass(const Domain& d, const FailureModel& m, const Belief& b, con
     mv.offsets.assign(layer.size() + 1, 0);
     mv.branches.reserve(static_cast<size_t>(layer.size()) * 2);
     next_mass.clear();
+    next_mixed.clear();
+    bool relabeled = false;  // the branch admit has just let through
+    // The successors of a layer not lumped yet get the whole walk.
+    const bool fresh = !lumping && layer.size() >= lump_from;
+    lumping = lumping || fresh;
     auto record = [&](int from, int j, const Outcome& o, int to) {
-      if (to == static_cast<int>(next_mass.size())) next_mass.push_back(0);
+      if (to == static_cast<int>(next_mass.size())) {
+        next_mass.push_back(0);
+        next_mixed.push_back(0);
+      }
       next_mass[to] += f.mass[from] * o.p;
+      next_mixed[to] |= f.mixed[from] | relabeled;
       mv.branches.push_back(
           {o.p, to, static_cast<int16_t>(j), !o.success, o.exogenous.type != ExogenousType::kNone});
       mv.offsets[from + 1] = static_cast<int>(mv.branches.size());
     };
-    expandLayer(
-        d, m, layer, plan[t], &next,
-        [&](const PackedState& s, int, const Outcome&) { return keep(s, t + 1); }, record);
+    auto admit = [&](PackedState& s, int from, const Outcome&) {
+      if (!keep(s, t + 1)) return false;
+      relabeled = lumping && (fresh ? dead.canonicalise(s, t + 1)
+                                    : dead.canonicalise(s, layer.words(from), t + 1));
+      return true;
+    };
+    expandLayer(d, m, layer, plan[t], &next, admit, record);
     for (size_t i = 0; i + 1 < mv.offsets.size(); ++i)
       mv.offsets[i + 1] = std::max(mv.offsets[i + 1], mv.offsets[i]);
     std::swap(layer, next);
     std::swap(f.mass, next_mass);
+    std::swap(f.mixed, next_mixed);
     f.sizes.push_back(layer.size());
   }
   return f;
@@ -250,15 +283,29 @@ std::vector<std::vector<int32_t>> usefulStates(const Forward& f, std::vector<int
   return slot_of;
 }
 
+// Literals that only s satisfies: every On atom, Holding and EEAt.
+Percepts stateLiterals(const Domain& d, const State& s) {
+  Percepts literals = idealGoalLiterals(d, s);
+  literals.push_back(Percept::isEEAt(s.ee(), PerceptValue::kTrue));
+  return literals;
+}
+
 }  // namespace
 
 Diagnosis diagnose(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
                    const Percepts& percepts, Preference preference, int k_alternatives) {
+  return diagnoseLumping(d, m, b, plan, percepts, preference, k_alternatives, kLumpFromStates);
+}
+
+Diagnosis diagnoseLumping(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
+                          const Percepts& percepts, Preference preference, int k_alternatives,
+                          int lump_from) {
   Diagnosis out;
   out.perceived = stateFromPercepts(d, percepts);
   if (b.worlds.empty()) return out;
   const PerceptMatcher matcher(d, percepts);
-  const Forward f = forwardPass(d, m, b, plan, matcher);
+  const DeadPayloads dead(d, b, plan, percepts);
+  const Forward f = forwardPass(d, m, b, plan, matcher, dead, lump_from);
   if (f.last.size() == 0) return out;  // unexplained
   for (double p : f.mass) out.evidence += p;
   std::vector<int> useful;
@@ -289,9 +336,16 @@ Diagnosis diagnose(const Domain& d, const FailureModel& m, const Belief& b, cons
   out.perceived.reset();
   out.best = explanation(tracks.front(), best);
   out.explained = explainedSituation(b.worlds[out.best.world].first, out.best.event);
+  // The concrete state (the layer holds its class's representative), and
+  // its own mass by a separate pass when relabeled histories, maybe of
+  // other states of the class, reached its node (the literals of a whole
+  // state prune that pass to almost nothing).
+  out.state = out.explained.state(d);
   const int node = tracks.front().final(best).node;
-  out.state = f.last.state(node);
-  out.state_posterior = f.mass[node] / out.evidence;
+  const double mass = f.mixed[node]
+                          ? literalGoalProbability(d, m, b, plan, stateLiterals(d, out.state))
+                          : f.mass[node];
+  out.state_posterior = mass / out.evidence;
   const Track& alt = tracks.back();
   for (int r : alt.best(static_cast<size_t>(k) + 1)) {
     Explanation x = explanation(alt, r);

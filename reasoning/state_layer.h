@@ -122,8 +122,9 @@ void forEachBranch(const Domain& d, const FailureModel& m, const StateLayer& fro
 }
 
 // The next layer (*to, emptied first) after executing a from every state of
-// `from`, keeping the successors for which keep(PackedState, from node,
-// outcome) holds:
+// `from`, keeping the successors for which keep(PackedState&, from node,
+// outcome) holds (keep may rewrite a successor it keeps into an equivalent
+// one, which is interned instead):
 // onBranch(from node, outcome index, outcome, to node) for every kept
 // branch, in the order of forEachBranch. Successors are computed on the
 // packed form, without building a State each.
@@ -147,8 +148,7 @@ void expandLayer(const Domain& d, const FailureModel& m, const StateLayer& from,
       std::copy(parent, parent + width, key.begin());
       if (o.success) progressEffect(d, packed, a);
       exogenousEffect(d, packed, o.exogenous);
-      if (keep(static_cast<const PackedState&>(packed), i, o))
-        onBranch(i, j, o, to->internPacked(key.data()));
+      if (keep(packed, i, o)) onBranch(i, j, o, to->internPacked(key.data()));
     }
   }
 }
@@ -158,7 +158,7 @@ template <class F>
 void expandLayer(const Domain& d, const FailureModel& m, const StateLayer& from, const Action& a,
                  StateLayer* to, F&& onBranch) {
   expandLayer(
-      d, m, from, a, to, [](const PackedState&) { return true; }, onBranch);
+      d, m, from, a, to, [](const PackedState&, int, const Outcome&) { return true; }, onBranch);
 }
 
 }  // namespace pegaso

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <set>
 
 #include "reasoning/diagnosis.h"
 #include "reasoning/expected_probability.h"
+#include "reasoning/lumping.h"
 #include "tests/reasoning/leaf_oracle.h"
 #include "tests/reasoning/random_cases.h"
 
@@ -74,13 +76,15 @@ TEST(Agreement, ExpectedProbabilityMatchesLeafEnumeration) {
 }
 
 // One (world, plan, observation) case: the DP's diagnosis against the
-// oracle's ranking of the consistent leaves.
+// oracle's ranking of the consistent leaves; lumping dead payloads from the
+// first layer of lump_from states when lump_from >= 0.
 void checkDiagnosis(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
                     const std::vector<oracle::Leaf>& ls, const Percepts& ps, Preference pref, int k,
-                    int c) {
+                    int c, int lump_from = -1) {
   const bool paper = pref == Preference::kPaper;
   auto ranked = oracle::bestConsistent(d, paper, ls, ps, 1);
-  Diagnosis g = diagnose(d, m, b, plan, ps, pref, k);
+  Diagnosis g = lump_from < 0 ? diagnose(d, m, b, plan, ps, pref, k)
+                              : diagnoseLumping(d, m, b, plan, ps, pref, k, lump_from);
   ASSERT_EQ(g.consistent, !ranked.empty()) << "case " << c;
   if (ranked.empty()) return;
   const oracle::Leaf& w = ranked[0];
@@ -140,6 +144,95 @@ TEST(Agreement, DiagnosisMatchesLeafEnumeration) {
   EXPECT_GT(unexplained, 50);
   EXPECT_GT(ties, 100);
   std::printf("explained %d, unexplained %d, tied at the top %d\n", explained, unexplained, ties);
+}
+
+// Partial observations of worlds of up to six payloads where plans name a
+// few of them: the payloads they are done with become dead and their
+// permutations are lumped, from the initial worlds on or from a layer on.
+TEST(Agreement, LumpedDiagnosisMatchesLeafEnumeration) {
+  rc::Rng r(4242);
+  int relabeling = 0, merging = 0;
+  for (int c = 0; c < 3000; ++c) {
+    std::vector<std::string> p, l;
+    const int np = rc::uniform(r, 2, 6), nl = rc::uniform(r, 1, 4);
+    for (int i = 1; i <= np; ++i) p.push_back(rc::named('p', i));
+    for (int i = 1; i <= nl; ++i) l.push_back(rc::named('l', i));
+    const Domain d(p, l);
+    const FailureModel m = rc::model(d, r);
+    Belief b = rc::belief(d, r);
+    // Now and then a tower on ground: a clear payload there onto another.
+    for (auto& w : b.worlds) {
+      State& s = w.first;
+      const int x = rc::uniform(r, 0, np - 1), y = rc::uniform(r, 0, np - 1);
+      if (x != y && s.support(x) == d.ground() && s.clear(x) && s.clear(y) &&
+          s.support(y) != State::kHeld && s.bottom(d, y) == d.ground() && s.ee() != x)
+        s.setOn(x, y);
+    }
+    // Tasks on the first few payloads, one after the other, and some loose
+    // actions.
+    const int named = rc::uniform(r, 1, np);
+    int task = 0;
+    Plan plan;
+    const int length = rc::uniform(r, 0, 10);
+    while (static_cast<int>(plan.size()) < length) {
+      const int x = rc::uniform(r, 0, 1) ? task++ % named : rc::uniform(r, 0, named - 1);
+      const PlaceId y =
+          rc::uniform(r, 0, 2) ? d.landmark(rc::uniform(r, 0, nl - 1)) : rc::uniform(r, 0, np - 1);
+      switch (rc::uniform(r, 0, 6)) {
+        case 0:
+          plan.push_back(Action::goTo(rc::uniform(r, 0, 2) ? x : d.l0()));
+          break;
+        case 1:
+          plan.push_back(Action::grasp(x));
+          break;
+        case 2:
+          plan.push_back(Action::moveTo(x, y));
+          break;
+        default:
+          for (Action a :
+               {Action::goTo(x), Action::grasp(x), Action::moveTo(x, y), Action::goTo(d.l0())})
+            plan.push_back(a);
+      }
+    }
+    plan.resize(length);
+    const auto ls = oracle::leaves(d, m, b, plan);
+    // A leaf's percepts, with the positions of all payloads, or of most,
+    // unknown; now and then an unrelated state's.
+    const State* leaf = rc::uniform(r, 0, 9) && !ls.empty()
+                            ? &ls[rc::uniform(r, 0, static_cast<int>(ls.size()) - 1)].state
+                            : nullptr;
+    Percepts ps = rc::observation(d, leaf ? *leaf : rc::state(d, r), r);
+    const bool all = rc::uniform(r, 0, 1);
+    for (auto& q : ps)
+      if ((q.kind == PerceptKind::kIsOn || q.kind == PerceptKind::kIsClear) &&
+          (all || rc::uniform(r, 0, 3)))
+        q.value = PerceptValue::kUnknown;
+    const int k = rc::uniform(r, 0, 4);
+    const int lump_from = rc::uniform(r, 0, 2) ? 0 : rc::uniform(r, 1, 8);
+    for (Preference pref : {Preference::kMap, Preference::kPaper}) {
+      checkDiagnosis(d, m, b, plan, ls, ps, pref, k, c, lump_from);
+      if (HasFatalFailure()) return;
+    }
+    // Whether lumping relabels consistent final states here, and merges
+    // distinct ones.
+    const DeadPayloads dead(d, b, plan, ps);
+    std::set<std::vector<int8_t>> states, forms;
+    bool relabeled = false;
+    for (auto& x : ls) {
+      if (!consistent(d, x.state, ps)) continue;
+      std::vector<uint64_t> words((x.state.packedSize() + 7) / 8, 0);
+      PackedState packed{reinterpret_cast<int8_t*>(words.data()), x.state.numPayloads()};
+      x.state.pack(packed.bytes);
+      states.emplace(packed.bytes, packed.bytes + x.state.packedSize());
+      relabeled = dead.canonicalise(packed, plan.size()) || relabeled;
+      forms.emplace(packed.bytes, packed.bytes + x.state.packedSize());
+    }
+    relabeling += relabeled;
+    merging += forms.size() < states.size();
+  }
+  EXPECT_GT(relabeling, 250);
+  EXPECT_GT(merging, 25);
+  std::printf("cases whose final states lumping relabels %d, merges %d\n", relabeling, merging);
 }
 
 }  // namespace
