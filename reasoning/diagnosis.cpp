@@ -32,18 +32,29 @@ struct Entry {
   int16_t outcome = 0;  // the outcome index of this step
 };
 
-// One branch of the layer being expanded.
+// One branch of the layer being expanded, in 8 bytes (the transitions of
+// every depth are kept until the Viterbi: their memory is much of the cost).
 struct Branch {
-  double p;
   int32_t to;
-  int16_t outcome;
-  bool fail, exo;
+  uint16_t p;  // its probability, an index in Transitions::probs
+  int8_t outcome;
+  bool fail : 1, exo : 1;
 };
 
 // The branches of one layer: those of node i are offsets[i] .. offsets[i+1].
 struct Transitions {
   std::vector<int> offsets;
   std::vector<Branch> branches;
+  // The distinct probabilities of the step's outcomes: a handful (success,
+  // failure without or with each row, a shift's share for each number of
+  // clear landmarks), well below the 65536 an index can tell apart.
+  std::vector<double> probs;
+  uint16_t probIndex(double p) {
+    for (size_t i = probs.size(); i-- > 0;)
+      if (probs[i] == p) return static_cast<uint16_t>(i);
+    probs.push_back(p);
+    return static_cast<uint16_t>(probs.size() - 1);
+  }
 };
 
 bool sameP(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(a, b); }
@@ -114,7 +125,7 @@ class Track {
         const Branch& b = t.branches[k];
         const int c = slot_of[b.to];
         if (c < 0) continue;
-        offer({pe.p * b.p, r, b.to, static_cast<int16_t>(pe.exo + b.exo),
+        offer({pe.p * t.probs[b.p], r, b.to, static_cast<int16_t>(pe.exo + b.exo),
                static_cast<int16_t>(pe.fail + b.fail), b.outcome},
               c);
       }
@@ -242,8 +253,8 @@ Forward forwardPass(const Domain& d, const FailureModel& m, const Belief& b, con
       }
       next_mass[to] += f.mass[from] * o.p;
       next_mixed[to] |= f.mixed[from] | relabeled;
-      mv.branches.push_back(
-          {o.p, to, static_cast<int16_t>(j), !o.success, o.exogenous.type != ExogenousType::kNone});
+      mv.branches.push_back({to, mv.probIndex(o.p), static_cast<int8_t>(j), !o.success,
+                             o.exogenous.type != ExogenousType::kNone});
       mv.offsets[from + 1] = static_cast<int>(mv.branches.size());
     };
     auto admit = [&](PackedState& s, int from, const Outcome&) {
