@@ -36,7 +36,7 @@ struct Entry {
 // every depth are kept until the Viterbi: their memory is much of the cost).
 struct Branch {
   int32_t to;
-  uint16_t p;  // its probability, an index in Transitions::probs
+  uint16_t p;  // its probability, an index in Probabilities
   int8_t outcome;
   bool fail : 1, exo : 1;
 };
@@ -45,15 +45,19 @@ struct Branch {
 struct Transitions {
   std::vector<int> offsets;
   std::vector<Branch> branches;
-  // The distinct probabilities of the step's outcomes: a handful (success,
-  // failure without or with each row, a shift's share for each number of
-  // clear landmarks), well below the 65536 an index can tell apart.
-  std::vector<double> probs;
-  uint16_t probIndex(double p) {
-    for (size_t i = probs.size(); i-- > 0;)
-      if (probs[i] == p) return static_cast<uint16_t>(i);
-    probs.push_back(p);
-    return static_cast<uint16_t>(probs.size() - 1);
+};
+
+// The distinct probabilities of the outcomes of a plan: for each success
+// probability of an action (at most 3 per place) a handful (success,
+// failure without or with each row, a shift's share for each number of
+// clear landmarks), below the 65536 an index can tell apart.
+struct Probabilities {
+  std::vector<double> values;
+  uint16_t index(double p) {
+    for (size_t i = values.size(); i-- > 0;)  // the last step's come last
+      if (values[i] == p) return static_cast<uint16_t>(i);
+    values.push_back(p);
+    return static_cast<uint16_t>(values.size() - 1);
   }
 };
 
@@ -116,7 +120,8 @@ class Track {
   }
   // The next depth from the branches of each node of the last one, into
   // the useful states only (slot_of: a useful state's number, else -1).
-  void step(const Transitions& t, const std::vector<int32_t>& slot_of, int useful) {
+  void step(const Transitions& t, const Probabilities& probs, const std::vector<int32_t>& slot_of,
+            int useful) {
     begin(useful);
     const auto& prev = depths_.back();
     for (int r = 0; r < static_cast<int>(prev.size()); ++r) {
@@ -125,7 +130,7 @@ class Track {
         const Branch& b = t.branches[k];
         const int c = slot_of[b.to];
         if (c < 0) continue;
-        offer({pe.p * t.probs[b.p], r, b.to, static_cast<int16_t>(pe.exo + b.exo),
+        offer({pe.p * probs.values[b.p], r, b.to, static_cast<int16_t>(pe.exo + b.exo),
                static_cast<int16_t>(pe.fail + b.fail), b.outcome},
               c);
       }
@@ -200,6 +205,7 @@ struct Forward {
   std::vector<Entry> worlds;       // the initial worlds kept, as depth-0 prefixes
   std::vector<int> sizes;          // distinct states per depth
   std::vector<Transitions> moves;  // per step
+  Probabilities probs;             // of the branches
 };
 
 Forward forwardPass(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
@@ -253,7 +259,7 @@ Forward forwardPass(const Domain& d, const FailureModel& m, const Belief& b, con
       }
       next_mass[to] += f.mass[from] * o.p;
       next_mixed[to] |= f.mixed[from] | relabeled;
-      mv.branches.push_back({to, mv.probIndex(o.p), static_cast<int8_t>(j), !o.success,
+      mv.branches.push_back({to, f.probs.index(o.p), static_cast<int8_t>(j), !o.success,
                              o.exogenous.type != ExogenousType::kNone});
       mv.offsets[from + 1] = static_cast<int>(mv.branches.size());
     };
@@ -333,7 +339,8 @@ Diagnosis diagnoseLumping(const Domain& d, const FailureModel& m, const Belief& 
     for (auto& e : f.worlds)
       if (slot_of[0][e.node] >= 0) tr.offer(e, slot_of[0][e.node]);
     tr.end();
-    for (size_t t = 0; t < plan.size(); ++t) tr.step(f.moves[t], slot_of[t + 1], useful[t + 1]);
+    for (size_t t = 0; t < plan.size(); ++t)
+      tr.step(f.moves[t], f.probs, slot_of[t + 1], useful[t + 1]);
   }
 
   auto explanation = [&](const Track& tr, int r) {

@@ -13,28 +13,28 @@ DeadPayloads::DeadPayloads(const Domain& d, const Belief& b, const Plan& plan,
                            const Percepts& percepts)
     : d_(d), from_(d.numPayloads(), 0), count_(plan.size() + 1, 0) {
   const int np = d.numPayloads(), n = static_cast<int>(plan.size());
-  std::vector<char> placed(np, 0);
+  // The first step that moves each payload; -1 for one a percept places.
+  std::vector<int> first_move(np, n);
   auto place = [&](PlaceId p) {
-    if (d.isPayload(p)) placed[p] = 1;
+    if (d.isPayload(p)) first_move[p] = -1;
   };
   for (const Percept& p : percepts) {
     if (!p.known()) continue;
     if (p.kind == PerceptKind::kIsOn) place(p.x);
     if (p.kind == PerceptKind::kIsOn || p.kind == PerceptKind::kIsClear) place(p.y);
   }
-  std::vector<int> first_move(np, n);
   for (int t = 0; t < n; ++t) {
     const Action& a = plan[t];
     if (d.isPayload(a.x)) from_[a.x] = t + 1;
     if (a.type == ActionType::kMoveTo && d.isPayload(a.y)) from_[a.y] = t + 1;
-    if (a.type != ActionType::kGoTo && d.isPayload(a.x))
-      first_move[a.x] = std::min(first_move[a.x], t);
+    if (a.type != ActionType::kGoTo && d.isPayload(a.x) && first_move[a.x] == n)
+      first_move[a.x] = t;
   }
   for (int x = 0; x < np; ++x) {
     bool fixed = true;
     for (const auto& [w, p] : b.worlds)
       fixed = fixed && w.support(x) == b.worlds[0].first.support(x);
-    if (placed[x]) from_[x] = n + 1;
+    if (first_move[x] < 0) from_[x] = n + 1;
     if (fixed) from_[x] = std::max(from_[x], first_move[x] + 1);
     for (int t = from_[x]; t <= n; ++t) ++count_[t];
   }
