@@ -53,11 +53,17 @@ struct Transitions {
 // clear landmarks), below the 65536 an index can tell apart.
 struct Probabilities {
   std::vector<double> values;
-  uint16_t index(double p) {
-    for (size_t i = values.size(); i-- > 0;)  // the last step's come last
-      if (values[i] == p) return static_cast<uint16_t>(i);
+  // The index last given to the outcome of each index: the same one, most
+  // of the time, for the nodes of one step.
+  std::vector<uint16_t> last;
+  uint16_t index(double p, int outcome) {
+    if (outcome >= static_cast<int>(last.size())) last.resize(outcome + 1, 0);
+    uint16_t& hint = last[outcome];
+    if (hint < values.size() && values[hint] == p) return hint;
+    for (size_t i = values.size(); i-- > 0;)
+      if (values[i] == p) return hint = static_cast<uint16_t>(i);
     values.push_back(p);
-    return static_cast<uint16_t>(values.size() - 1);
+    return hint = static_cast<uint16_t>(values.size() - 1);
   }
 };
 
@@ -259,7 +265,7 @@ Forward forwardPass(const Domain& d, const FailureModel& m, const Belief& b, con
       }
       next_mass[to] += f.mass[from] * o.p;
       next_mixed[to] |= f.mixed[from] | relabeled;
-      mv.branches.push_back({to, f.probs.index(o.p), static_cast<int8_t>(j), !o.success,
+      mv.branches.push_back({to, f.probs.index(o.p, j), static_cast<int8_t>(j), !o.success,
                              o.exogenous.type != ExogenousType::kNone});
       mv.offsets[from + 1] = static_cast<int>(mv.branches.size());
     };
