@@ -1,6 +1,7 @@
 #include "reasoning/diagnosis.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -55,9 +56,8 @@ struct Probabilities {
   std::vector<double> values;
   // The index last given to the outcome of each index: the same one, most
   // of the time, for the nodes of one step.
-  std::vector<uint16_t> last;
+  std::array<uint16_t, 128> last{};  // outcome indices are below 3 + 125 landmarks
   uint16_t index(double p, int outcome) {
-    if (outcome >= static_cast<int>(last.size())) last.resize(outcome + 1, 0);
     uint16_t& hint = last[outcome];
     if (hint < values.size() && values[hint] == p) return hint;
     for (size_t i = values.size(); i-- > 0;)
@@ -228,17 +228,23 @@ Forward forwardPass(const Domain& d, const FailureModel& m, const Belief& b, con
   std::vector<double> next_mass;
   std::vector<char> next_mixed;
   layer.reset(b.worlds[0].first, static_cast<int>(b.worlds.size()));
-  std::vector<uint64_t> key(layer.width());
-  PackedState packed{reinterpret_cast<int8_t*>(key.data()), layer.shape().numPayloads()};
   // Lumping costs a walk per successor, and a second pass when the explained
   // state's node merged relabeled histories: it only pays on large layers,
   // so it starts with the first layer of lump_from states or more.
   bool lumping = static_cast<int>(b.worlds.size()) >= lump_from;
   for (int w = 0; w < static_cast<int>(b.worlds.size()); ++w) {
     if (!(b.worlds[w].second > 0) || !keep(b.worlds[w].first, 0)) continue;
-    b.worlds[w].first.pack(packed.bytes);
-    const bool relabeled = lumping && dead.canonicalise(packed, 0);
-    const int node = layer.internPacked(key.data());
+    bool relabeled = false;
+    int node;
+    if (lumping) {
+      std::vector<uint64_t> key(layer.width());
+      PackedState packed{reinterpret_cast<int8_t*>(key.data()), b.worlds[w].first.numPayloads()};
+      b.worlds[w].first.pack(packed.bytes);
+      relabeled = dead.canonicalise(packed, 0);
+      node = layer.internPacked(key.data());
+    } else {
+      node = layer.intern(b.worlds[w].first);
+    }
     if (node == static_cast<int>(f.mass.size())) {
       f.mass.push_back(0);
       f.mixed.push_back(0);
