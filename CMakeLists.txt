@@ -12,6 +12,7 @@ endif()
 option(PEGASO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PEGASO_WERROR "Treat warnings as errors" OFF)
 option(PEGASO_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(PEGASO_PRECOMPILE "Precompile the heavy third-party headers" ON)
 include(CTest)
 
 add_compile_options(-Wall -Wextra)
@@ -47,6 +48,21 @@ function(pegaso_library name)
     add_library(${name} INTERFACE)
     target_include_directories(${name} INTERFACE ${PROJECT_SOURCE_DIR})
     target_link_libraries(${name} INTERFACE ${ARGN})
+  endif()
+endfunction()
+
+# Heavy third-party headers, compiled once per target instead of once per
+# file (a build on two cores is mostly header parsing otherwise). With them
+# precompiled, GCC 12 reports its middle-end string warnings inside
+# libstdc++'s inlined copies (false positives, GCC bugs 105545, 105651);
+# AddressSanitizer checks bounds for real in the second CI build.
+function(pegaso_precompile target)
+  if(PEGASO_PRECOMPILE)
+    target_precompile_headers(${target} PRIVATE ${ARGN})
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${target} PRIVATE -Wno-array-bounds -Wno-stringop-overflow
+                                               -Wno-stringop-overread -Wno-restrict)
+    endif()
   endif()
 endfunction()
 

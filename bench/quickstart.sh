@@ -27,9 +27,13 @@ fi
 build=${PEGASO_BUILD:-build}
 sanitize=${PEGASO_SANITIZE:-OFF}
 type=Release; benchmarks=ON
-if [ "$sanitize" = ON ]; then type=RelWithDebInfo; benchmarks=OFF; fi
+flags=()
+# Sanitized: -O1 and line tables only (full debug info doubles the build).
+if [ "$sanitize" = ON ]; then
+  type=RelWithDebInfo; benchmarks=OFF; flags=(-DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG")
+fi
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=$type -DPEGASO_SANITIZE="$sanitize" \
-  -DPEGASO_WERROR="${PEGASO_WERROR:-OFF}" -DPEGASO_BENCHMARKS=$benchmarks >/dev/null
+  -DPEGASO_WERROR="${PEGASO_WERROR:-OFF}" -DPEGASO_BENCHMARKS=$benchmarks "${flags[@]}" >/dev/null
 cmake --build "$build" -j "$(nproc)"
 
 if [ "$mode" = run ]; then

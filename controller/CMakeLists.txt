@@ -10,3 +10,4 @@ endforeach()
 set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_existing}")
 
 pegaso_library(controller reasoning Eigen3::Eigen mujoco::mujoco fcl)
+pegaso_precompile(controller <fcl/fcl.h> <Eigen/Dense>)
