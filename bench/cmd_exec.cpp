@@ -8,9 +8,6 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -34,16 +31,6 @@ struct ExecOptions {
   std::string out;
   bool frames = false;
 };
-
-// PNG bytes of a frame's colour image.
-std::string png(const sim::Frame& f) {
-  cv::Mat bgr;
-  cv::cvtColor(cv::Mat(f.height, f.width, CV_8UC3, const_cast<uint8_t*>(f.rgb.data())), bgr,
-               cv::COLOR_RGB2BGR);
-  std::vector<uchar> bytes;
-  if (!cv::imencode(".png", bgr, bytes)) throw std::runtime_error("cannot encode a frame as PNG");
-  return {bytes.begin(), bytes.end()};
-}
 
 nlohmann::json actionJson(const Domain& d, const ActionReport& r) {
   Event steps{r.outcome.success ? Step::ok(r.action) : Step::failed(r.action)};
@@ -83,8 +70,9 @@ int exec(const ExecOptions& o) {
     std::string index = std::to_string(i + 1);
     index.insert(0, index.size() < 2 ? 2 - index.size() : 0, '0');
     for (const auto& camera : s.vision.cameras)
-      frames.emplace_back("frames/" + index + "_" + camera + ".png",
-                          png(renderer->render(world, camera, s.vision.width, s.vision.height)));
+      frames.emplace_back(
+          "frames/" + index + "_" + camera + ".png",
+          encodePng(renderer->render(world, camera, s.vision.width, s.vision.height)));
   }
   nlohmann::json mismatches = nlohmann::json::array();
   for (const Mismatch& m : actor.mismatches())

@@ -1,7 +1,12 @@
 #include "bench/output.h"
 
+#include <cstdint>
 #include <fstream>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
+#include <vector>
 
 namespace pegaso {
 
@@ -17,7 +22,18 @@ void writeFileAtomic(const std::filesystem::path& path, const std::string& conte
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " + ec.message());
+  if (ec)
+    throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " +
+                             ec.message());
+}
+
+std::string encodePng(const sim::Frame& f) {
+  cv::Mat rgb(f.height, f.width, CV_8UC3, const_cast<uint8_t*>(f.rgb.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);  // OpenCV writes BGR
+  std::vector<uchar> png;
+  if (!cv::imencode(".png", bgr, png)) throw std::runtime_error("cannot encode a frame as PNG");
+  return std::string(png.begin(), png.end());
 }
 
 }  // namespace pegaso
