@@ -8,6 +8,7 @@
 #include "reasoning/error.h"
 #include "reasoning/expected_probability.h"
 #include "reasoning/lumping.h"
+#include "reasoning/scratch.h"
 #include "reasoning/state_layer.h"
 
 namespace pegaso {
@@ -57,6 +58,10 @@ struct Probabilities {
   // The index last given to the outcome of each index: the same one, most
   // of the time, for the nodes of one step.
   std::array<uint16_t, 128> last{};  // outcome indices are below 3 + 125 landmarks
+  void clear() {
+    values.clear();
+    last.fill(0);
+  }
   uint16_t index(double p, int outcome) {
     uint16_t& hint = last[outcome];
     if (hint < values.size() && values[hint] == p) return hint;
@@ -87,7 +92,12 @@ inline bool better(Preference pref, const Entry& a, const Entry& b) {
 // a candidate only displaces an earlier one when it costs strictly less.
 class Track {
  public:
-  Track(Preference pref, int capacity) : pref_(pref), cap_(capacity) {}
+  // Empties the table for a new pass, keeping its memory.
+  void reset(Preference pref, int capacity) {
+    pref_ = pref;
+    cap_ = capacity;
+    used_ = 0;
+  }
 
   // A depth of `nodes` useful states (numbered 0 .. nodes-1 in `slot_of`).
   void begin(int nodes) {
@@ -119,7 +129,9 @@ class Track {
       for (int i = 0; i < counts_[node]; ++i) where_[ids_[node * cap_ + i]] = node * cap_ + i;
       survivors += counts_[node];
     }
-    auto& depth = depths_.emplace_back();
+    if (used_ == depths_.size()) depths_.emplace_back();
+    auto& depth = depths_[used_++];
+    depth.clear();
     depth.reserve(survivors);
     for (int32_t slot : where_)
       if (slot >= 0) depth.push_back(slots_[slot]);
@@ -129,7 +141,7 @@ class Track {
   void step(const Transitions& t, const Probabilities& probs, const std::vector<int32_t>& slot_of,
             int useful) {
     begin(useful);
-    const auto& prev = depths_.back();
+    const auto& prev = depths_[used_ - 1];
     for (int r = 0; r < static_cast<int>(prev.size()); ++r) {
       const Entry& pe = prev[r];
       for (int k = t.offsets[pe.node]; k < t.offsets[pe.node + 1]; ++k) {
@@ -145,9 +157,9 @@ class Track {
   }
   // The `count` best complete prefixes, best first.
   std::vector<int> best(size_t count) const {
-    std::vector<int> pool(depths_.back().size()), out;
+    const auto& last = depths_[used_ - 1];
+    std::vector<int> pool(last.size()), out;
     for (size_t r = 0; r < pool.size(); ++r) pool[r] = static_cast<int>(r);
-    const auto& last = depths_.back();
     while (out.size() < count && !pool.empty()) {
       size_t b = 0;  // ranks ascend in the pool: the first of equal costs wins
       for (size_t i = 1; i < pool.size(); ++i)
@@ -157,11 +169,11 @@ class Track {
     }
     return out;
   }
-  const Entry& final(int r) const { return depths_.back()[r]; }
+  const Entry& final(int r) const { return depths_[used_ - 1][r]; }
   // The world and the outcome index of each step of a complete prefix.
   std::pair<int, std::vector<int>> path(int r) const {
-    std::vector<int> outcomes(depths_.size() - 1);
-    for (size_t depth = depths_.size() - 1; depth > 0; --depth) {
+    std::vector<int> outcomes(used_ - 1);
+    for (size_t depth = used_ - 1; depth > 0; --depth) {
       const Entry& e = depths_[depth][r];
       outcomes[depth - 1] = e.outcome;
       r = e.parent;
@@ -169,10 +181,18 @@ class Track {
     return {depths_[0][r].parent, outcomes};
   }
 
+  size_t capacityBytes() const {
+    size_t entries = slots_.capacity();
+    for (auto& depth : depths_) entries += depth.capacity();
+    return entries * sizeof(Entry) +
+           (ids_.capacity() + counts_.capacity() + where_.capacity()) * sizeof(int);
+  }
+
  private:
-  Preference pref_;
-  int cap_;
-  std::vector<std::vector<Entry>> depths_;
+  Preference pref_ = Preference::kMap;
+  int cap_ = 1;
+  std::vector<std::vector<Entry>> depths_;  // the first used_ are this pass's
+  size_t used_ = 0;
   // The depth being built: slots per node, the arrival number of each.
   std::vector<Entry> slots_;
   std::vector<int> ids_, counts_;
@@ -210,23 +230,54 @@ struct Forward {
   std::vector<char> mixed;
   std::vector<Entry> worlds;       // the initial worlds kept, as depth-0 prefixes
   std::vector<int> sizes;          // distinct states per depth
-  std::vector<Transitions> moves;  // per step
+  std::vector<Transitions> moves;  // per step (the first plan.size() are this pass's)
   Probabilities probs;             // of the branches
+  // The layer being built.
+  StateLayer next;
+  std::vector<double> next_mass;
+  std::vector<char> next_mixed;
+  size_t capacityBytes() const {
+    size_t bytes = last.capacityBytes() + next.capacityBytes() +
+                   (mass.capacity() + next_mass.capacity()) * sizeof(double) + mixed.capacity() +
+                   next_mixed.capacity() + worlds.capacity() * sizeof(Entry);
+    for (auto& mv : moves)
+      bytes += mv.offsets.capacity() * sizeof(int) + mv.branches.capacity() * sizeof(Branch);
+    return bytes;
+  }
 };
 
-Forward forwardPass(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
-                    const PerceptMatcher& matcher, const DeadPayloads& dead, int lump_from) {
+// The tables of one diagnosis (scratch.h).
+struct DiagnosisTables {
+  Forward forward;
+  std::vector<std::vector<int32_t>> slot_of;  // per depth (usefulStates)
+  std::vector<int> useful;
+  std::vector<Track> tracks;
+  size_t capacityBytes() const {
+    size_t bytes = forward.capacityBytes();
+    for (auto& depth : slot_of) bytes += depth.capacity() * sizeof(int32_t);
+    for (auto& tr : tracks) bytes += tr.capacityBytes();
+    return bytes;
+  }
+};
+
+void forwardPass(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
+                 const PerceptMatcher& matcher, const DeadPayloads& dead, int lump_from,
+                 Forward& f) {
   const size_t n = plan.size();
   const SettledFilter settled(d, plan, matcher);
   auto keep = [&](const auto& s, size_t depth) {
     return depth == n ? matcher.matches(s) : settled.viable(s, depth);
   };
-  Forward f;
-  f.moves.resize(n);
+  if (f.moves.size() < n) f.moves.resize(n);
+  f.mass.clear();
+  f.mixed.clear();
+  f.worlds.clear();
+  f.sizes.clear();
+  f.probs.clear();
   StateLayer& layer = f.last;
-  StateLayer next;
-  std::vector<double> next_mass;
-  std::vector<char> next_mixed;
+  StateLayer& next = f.next;
+  std::vector<double>& next_mass = f.next_mass;
+  std::vector<char>& next_mixed = f.next_mixed;
   layer.reset(b.worlds[0].first, static_cast<int>(b.worlds.size()));
   // Lumping costs a walk per successor, and a second pass when the explained
   // state's node merged relabeled histories: it only pays on large layers,
@@ -257,6 +308,7 @@ Forward forwardPass(const Domain& d, const FailureModel& m, const Belief& b, con
   for (size_t t = 0; t < n; ++t) {
     Transitions& mv = f.moves[t];
     mv.offsets.assign(layer.size() + 1, 0);
+    mv.branches.clear();
     mv.branches.reserve(static_cast<size_t>(layer.size()) * 2);
     next_mass.clear();
     next_mixed.clear();
@@ -289,15 +341,15 @@ Forward forwardPass(const Domain& d, const FailureModel& m, const Belief& b, con
     std::swap(f.mixed, next_mixed);
     f.sizes.push_back(layer.size());
   }
-  return f;
 }
 
 // The backward pass: the states from which an agreeing leaf is reachable
 // (every state of the last depth). A useful state gets a number in its
 // depth, the others -1; *useful counts them per depth.
-std::vector<std::vector<int32_t>> usefulStates(const Forward& f, std::vector<int>* useful) {
-  const size_t n = f.moves.size();
-  std::vector<std::vector<int32_t>> slot_of(n + 1);
+void usefulStates(const Forward& f, std::vector<std::vector<int32_t>>& slot_of,
+                  std::vector<int>* useful) {
+  const size_t n = f.sizes.size() - 1;
+  if (slot_of.size() < n + 1) slot_of.resize(n + 1);
   useful->assign(n + 1, 0);
   for (size_t t = n + 1; t-- > 0;) {
     slot_of[t].assign(f.sizes[t], -1);
@@ -309,7 +361,6 @@ std::vector<std::vector<int32_t>> usefulStates(const Forward& f, std::vector<int
       if (reaches) slot_of[t][i] = (*useful)[t]++;
     }
   }
-  return slot_of;
 }
 
 // Literals that only s satisfies: every On atom, Holding and EEAt.
@@ -334,19 +385,26 @@ Diagnosis diagnoseLumping(const Domain& d, const FailureModel& m, const Belief& 
   if (b.worlds.empty()) return out;
   const PerceptMatcher matcher(d, percepts);
   const DeadPayloads dead(d, b, plan, percepts);
-  const Forward f = forwardPass(d, m, b, plan, matcher, dead, lump_from);
+  Scratch<DiagnosisTables> tables;
+  const Forward& f = tables->forward;
+  forwardPass(d, m, b, plan, matcher, dead, lump_from, tables->forward);
   if (f.last.size() == 0) return out;  // unexplained
   for (double p : f.mass) out.evidence += p;
-  std::vector<int> useful;
-  const auto slot_of = usefulStates(f, &useful);
+  std::vector<int>& useful = tables->useful;
+  const auto& slot_of = tables->slot_of;
+  usefulStates(f, tables->slot_of, &useful);
 
   // Viterbi over the useful states: the preferred leaf, and the k+1 most
   // probable ones for the alternatives (one table when the preference is map).
   const int k = std::clamp(k_alternatives, 0, kMaxAlternatives);
-  std::vector<Track> tracks;
-  tracks.emplace_back(preference, preference == Preference::kMap ? k + 1 : 1);
-  if (preference == Preference::kPaper && k > 0) tracks.emplace_back(Preference::kMap, k + 1);
-  for (auto& tr : tracks) {
+  const bool two = preference == Preference::kPaper && k > 0;
+  std::vector<Track>& tracks = tables->tracks;
+  tracks.resize(std::max<size_t>(tracks.size(), two ? 2 : 1));
+  tracks[0].reset(preference, preference == Preference::kMap ? k + 1 : 1);
+  if (two) tracks[1].reset(Preference::kMap, k + 1);
+  const Track& alt = tracks[two ? 1 : 0];
+  for (size_t i = 0; i < (two ? 2u : 1u); ++i) {
+    Track& tr = tracks[i];
     tr.begin(useful[0]);
     for (auto& e : f.worlds)
       if (slot_of[0][e.node] >= 0) tr.offer(e, slot_of[0][e.node]);
@@ -376,7 +434,6 @@ Diagnosis diagnoseLumping(const Domain& d, const FailureModel& m, const Belief& 
                           ? literalGoalProbability(d, m, b, plan, stateLiterals(d, out.state))
                           : f.mass[node];
   out.state_posterior = mass / out.evidence;
-  const Track& alt = tracks.back();
   for (int r : alt.best(static_cast<size_t>(k) + 1)) {
     Explanation x = explanation(alt, r);
     if (x.world == out.best.world && x.event == out.best.event) continue;

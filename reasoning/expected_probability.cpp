@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "reasoning/scratch.h"
 #include "reasoning/state_layer.h"
 
 namespace pegaso {
@@ -12,6 +13,16 @@ namespace {
 // are, and the largest of them.
 struct Mass {
   double p = 0, count = 0, best = 0;
+};
+
+// The tables of the forward pass (scratch.h): two layers and their masses.
+struct ForwardTables {
+  StateLayer layer, next;
+  std::vector<Mass> mass, next_mass;
+  size_t capacityBytes() const {
+    return layer.capacityBytes() + next.capacityBytes() +
+           (mass.capacity() + next_mass.capacity()) * sizeof(Mass);
+  }
 };
 
 // The forward pass over the event tree, merged over the distinct states of
@@ -38,9 +49,11 @@ void forward(const Domain& d, const FailureModel& m, const Belief& b, const Plan
   auto stuck = [&](const auto& s, size_t depth) {
     return depth < n && s.holding() != State::kNone && !put_down[depth][s.holding()];
   };
-  StateLayer layer, next;
-  std::vector<Mass> mass, next_mass;
+  Scratch<ForwardTables> tables;
+  StateLayer &layer = tables->layer, &next = tables->next;
+  std::vector<Mass>&mass = tables->mass, &next_mass = tables->next_mass;
   layer.reset(b.worlds[0].first, static_cast<int>(b.worlds.size()));
+  mass.clear();
   for (auto& [s, p] : b.worlds) {
     if (!(p > 0) || !viable(s, 0)) continue;
     if (stuck(s, 0)) {

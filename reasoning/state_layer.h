@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -40,6 +41,10 @@ class StateLayer {
   // Empties the layer for states shaped like `shape`, with room for about
   // `expected` states before it grows; keeps its memory.
   void reset(const State& shape, int expected);
+  // The memory it holds, in bytes.
+  size_t capacityBytes() const {
+    return (words_.capacity() + table_.capacity() + key_.capacity()) * sizeof(uint64_t);
+  }
 
  private:
   void rehash(size_t slots);
