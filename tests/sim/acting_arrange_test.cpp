@@ -2,6 +2,8 @@
 // the state it was given, read back from physics.
 #include <gtest/gtest.h>
 
+#include <ostream>
+
 #include "bench/arrange_scene.h"
 #include "bench/scenario_yaml.h"
 #include "reasoning/error.h"
@@ -18,6 +20,8 @@ struct Case {
   const char* name;
   Towers towers;
 };
+// GoogleTest prints a parameter it cannot print as its raw bytes.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 class ArrangeTest : public ::testing::TestWithParam<Case> {};
 
