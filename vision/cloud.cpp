@@ -3,9 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <opencv2/imgproc.hpp>
 
 namespace pegaso::vision {
 namespace {
+
+// Depths beyond this are no surface (m).
+constexpr float kFar = 1e6f;
 
 int find(std::vector<int>& parent, int i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];
@@ -15,6 +19,56 @@ int find(std::vector<int>& parent, int i) {
 int64_t voxelKey(int x, int y, int z) {
   return (static_cast<int64_t>(x + (1 << 20)) << 42) | (static_cast<int64_t>(y + (1 << 20)) << 21) |
          static_cast<int64_t>(z + (1 << 20));
+}
+
+// The filters' window (pixels, odd).
+constexpr int kWindow = 5;
+
+// The depth median-filtered within each colour class, so that no depth edge
+// between classes blurs: the 5x5 median where the pixel's whole 5x5 window
+// has its class, else the median of the window's pixels of its class. Where
+// the median moves a pixel by more than the image's noise explains (a
+// limb, a corner), its own depth stays: a noiseless image is left as it is.
+cv::Mat smoothDepth(const cv::Mat& depth, const cv::Mat& labels) {
+  constexpr int h = kWindow / 2;
+  if (depth.empty()) return {};
+  cv::Mat out, lo, hi;
+  cv::medianBlur(depth, out, kWindow);
+  const cv::Mat window = cv::getStructuringElement(cv::MORPH_RECT, {kWindow, kWindow});
+  cv::erode(labels, lo, window);
+  cv::dilate(labels, hi, window);
+  std::vector<float> same, change;
+  for (int r = 0; r < labels.rows; ++r)
+    for (int c = 0; c < labels.cols; ++c) {
+      const uint8_t l = labels.at<uint8_t>(r, c);
+      if (l == ColorClasses::kNone) continue;
+      float& m = out.at<float>(r, c);
+      if (lo.at<uint8_t>(r, c) != hi.at<uint8_t>(r, c)) {
+        same.clear();
+        for (int y = std::max(0, r - h); y <= std::min(labels.rows - 1, r + h); ++y)
+          for (int x = std::max(0, c - h); x <= std::min(labels.cols - 1, c + h); ++x)
+            if (labels.at<uint8_t>(y, x) == l) same.push_back(depth.at<float>(y, x));
+        std::nth_element(same.begin(), same.begin() + same.size() / 2, same.end());
+        m = same[same.size() / 2];
+      }
+      change.push_back(std::abs(m - depth.at<float>(r, c)));
+    }
+  if (change.empty()) return out;
+  // The noise's sigma: the median change, scaled as for Gaussian noise.
+  std::nth_element(change.begin(), change.begin() + change.size() / 2, change.end());
+  const double limit = 3 * 1.4826 * change[change.size() / 2];
+  cv::Mat moved;
+  cv::absdiff(out, depth, moved);
+  depth.copyTo(out, moved > limit);
+  return out;
+}
+
+// The box around the pixels of a class, with the filters' margin.
+cv::Rect classBox(const cv::Mat& labels) {
+  const cv::Rect box = cv::boundingRect(labels != ColorClasses::kNone);
+  if (box.empty()) return box;
+  constexpr int h = kWindow / 2;
+  return (box - cv::Point(h, h) + cv::Size(2 * h, 2 * h)) & cv::Rect({}, labels.size());
 }
 
 }  // namespace
@@ -33,17 +87,23 @@ Cloud buildCloud(const std::vector<View>& views, const ColorClasses& classes, co
     CV_Assert(view.depth.type() == CV_32F && view.depth.size() == view.bgr.size());
     cv::Mat labels;
     classes.classify(view.bgr, labels);
-    for (int r = 0; r < labels.rows; ++r) {
+    // Only the box around the pixels of a class has points.
+    const cv::Rect box = classBox(labels);
+    for (int r = box.y; r < box.y + box.height; ++r) {
       uint8_t* lab = labels.ptr<uint8_t>(r);
       const float* depth = view.depth.ptr<float>(r);
+      // Pixels that saw nothing belong to no class.
+      for (int c = box.x; c < box.x + box.width; ++c)
+        if (!(depth[c] > 0 && depth[c] < kFar)) lab[c] = ColorClasses::kNone;
+    }
+    const cv::Mat smooth = smoothDepth(view.depth(box), labels(box));
+    for (int r = box.y; r < box.y + box.height; ++r) {
+      uint8_t* lab = labels.ptr<uint8_t>(r);
+      const float* depth = smooth.ptr<float>(r - box.y);
       const double yc = (r + 0.5 - cam.cy) / cam.fy;
-      for (int c = 0; c < labels.cols; ++c) {
+      for (int c = box.x; c < box.x + box.width; ++c) {
         if (lab[c] == ColorClasses::kNone) continue;
-        const float z = depth[c];
-        if (!(z > 0) || !std::isfinite(z)) {
-          lab[c] = ColorClasses::kNone;
-          continue;
-        }
+        const float z = depth[c - box.x];
         const cv::Vec3d w =
             cam.rotation * cv::Vec3d((c + 0.5 - cam.cx) / cam.fx * z, yc * z, z) + cam.position;
         if (w[2] < z0 || w[2] > z1 || w[0] < x0 || w[0] > x1 || w[1] < y0 || w[1] > y1) {
