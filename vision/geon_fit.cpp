@@ -10,6 +10,10 @@ namespace {
 
 // A mean distance of the points to the surface this small is a fit (m).
 constexpr double kGoodFit = 0.0003;
+// A later start must cost less than this share of the best so far: depth
+// noise leaves near-equal costs for the pose behind the seen faces (the
+// first start's side) and its mirror in front of them.
+constexpr double kClearlyBetter = 0.8;
 
 // The turn of the points' footprint (minimum-area rectangle), radians.
 double footprintYaw(const std::vector<cv::Vec3d>& pts) {
@@ -56,7 +60,7 @@ GeonFit fitPose(const Geon& g, const std::vector<cv::Vec3d>& pts, const cv::Vec2
       start.centre = {s[0], s[1], centre_z};
       start.yaw = yaw + turn;
       GeonFit f = fitGeon(g, pts, start, fit_z);
-      if (f.cost < best.cost) best = f;
+      if (f.cost < kClearlyBetter * best.cost || !std::isfinite(best.cost)) best = f;
       // The points lie on its surface: no other start can do much better.
       if (best.cost < kGoodFit) return best;
     }
