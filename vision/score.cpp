@@ -37,6 +37,12 @@ void Confusion::add(const Percepts& truth, const Percepts& perceived) {
   }
 }
 
+void Confusion::add(const Confusion& other) {
+  for (size_t k = 0; k < n_.size(); ++k)
+    for (size_t t = 0; t < n_[k].size(); ++t)
+      for (size_t p = 0; p < n_[k][t].size(); ++p) n_[k][t][p] += other.n_[k][t][p];
+}
+
 long Confusion::count(PerceptKind kind, int truth, int perceived) const {
   return n_[static_cast<int>(kind)][truth ? 0 : 1][perceived == 1 ? 0 : perceived == 0 ? 1 : 2];
 }

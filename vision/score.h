@@ -14,6 +14,8 @@ class Confusion {
   // `truth` and `perceived` list the same atoms in the same order (both
   // from pegaso::perceptsOf's vocabulary); truth's values are 0 or 1.
   void add(const Percepts& truth, const Percepts& perceived);
+  // The counts of `other` added to these.
+  void add(const Confusion& other);
 
   // counts(kind, truth, perceived): truth 1 or 0; perceived 1, 0 or -1 (unknown).
   long count(PerceptKind kind, int truth, int perceived) const;

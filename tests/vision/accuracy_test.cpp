@@ -6,8 +6,6 @@
 
 #include <iostream>
 
-#include "bench/arrange_scene.h"
-#include "vision/score.h"
 #include "vision_fixtures.h"
 
 namespace pegaso::vision {
@@ -18,47 +16,24 @@ namespace {
 constexpr int kStatesPerScenario = 30;
 
 TEST(Accuracy, EveryPerceptTypeReachesPrecisionAndRecallOf0995) {
-  Confusion all;
-  int states = 0, held = 0, ground = 0, lost = 0, arrange_failed = 0;
+  testing::Scored all;
   for (const auto& path : testing::shippedScenarios()) {
-    const Scenario s = loadScenario(path);
-    testing::Rig rig(s, 1);
-    const Domain& d = rig.world.domain();
-    Confusion mine;
-    for (int i = 0; i <= kStatesPerScenario; ++i) {
-      if (i > 0) {
-        std::mt19937_64 rng(1000 + i);
-        const Towers t = randomTowers(s, rng);
-        try {
-          arrangeScene(rig.world, s, t, 1000 + i);
-        } catch (const std::runtime_error&) {
-          ++arrange_failed;  // no room on the ground, or no arm pose: draw again
-          continue;
-        }
-      }
-      // Scored against physics, whatever was asked for.
-      const State truth = rig.world.trueState();
-      held += truth.holding() != State::kNone;
-      lost += truth.ee() == d.lost();
-      for (int x = 0; x < d.numPayloads(); ++x) ground += truth.support(x) == d.ground();
-      ++states;
-      const Perception p = rig.perceive(&truth);
-      mine.add(pegaso::perceptsOf(d, truth), p.percepts);
-      all.add(pegaso::perceptsOf(d, truth), p.percepts);
-    }
-    std::cout << path.filename().string() << ":\n" << mine.table();
+    const testing::Scored mine = testing::scoreScenario(loadScenario(path), kStatesPerScenario);
+    std::cout << path.filename().string() << ":\n" << mine.confusion.table();
+    all.add(mine);
   }
-  std::cout << "all " << states << " states (" << held << " holding, " << lost << " lost tool, "
-            << ground << " payloads on the ground; " << arrange_failed << " draws not arranged):\n"
-            << all.table();
+  std::cout << "all " << all.states << " states (" << all.held << " holding, " << all.lost
+            << " lost tool, " << all.ground << " payloads on the ground; " << all.arrange_failed
+            << " draws not arranged):\n"
+            << all.confusion.table();
   // The draws must cover what the test claims to cover.
-  EXPECT_GE(held, 10);
-  EXPECT_GE(lost, 10);
-  EXPECT_GE(ground, 20);
+  EXPECT_GE(all.held, 10);
+  EXPECT_GE(all.lost, 10);
+  EXPECT_GE(all.ground, 20);
   for (int k = 0; k < 4; ++k) {
     const auto kind = static_cast<PerceptKind>(k);
-    EXPECT_GE(all.precision(kind), 0.995) << kindName(kind);
-    EXPECT_GE(all.recall(kind), 0.995) << kindName(kind);
+    EXPECT_GE(all.confusion.precision(kind), 0.995) << kindName(kind);
+    EXPECT_GE(all.confusion.recall(kind), 0.995) << kindName(kind);
   }
 }
 

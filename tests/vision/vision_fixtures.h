@@ -7,11 +7,13 @@
 #include <string>
 #include <vector>
 
+#include "bench/arrange_scene.h"
 #include "bench/perceive_scene.h"
 #include "bench/scenario_yaml.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
 #include "vision/perceiver.h"
+#include "vision/score.h"
 
 namespace pegaso::vision::testing {
 
@@ -35,6 +37,49 @@ struct Rig {
   sim::Renderer renderer;
   Perceiver perceiver;
 };
+
+// Percepts scored against the true state read from physics.
+struct Scored {
+  Confusion confusion;
+  int states = 0, held = 0, lost = 0, ground = 0;
+  int arrange_failed = 0;  // draws with no room on the ground or no arm pose
+
+  void add(const Scored& o) {
+    confusion.add(o.confusion);
+    states += o.states, held += o.held, lost += o.lost, ground += o.ground;
+    arrange_failed += o.arrange_failed;
+  }
+};
+
+// The scenario's initial scene and `draws` random valid rearrangements of
+// it (drawn from seeds 1001...), each perceived with the belief of its true
+// state; with `noise`, the scenario's vision.noise is added from that stream.
+inline Scored scoreScenario(const Scenario& s, int draws, std::mt19937_64* noise = nullptr) {
+  Rig rig(s, 1);
+  const Domain& d = rig.world.domain();
+  Scored out;
+  for (int i = 0; i <= draws; ++i) {
+    if (i > 0) {
+      std::mt19937_64 rng(1000 + i);
+      const Towers t = randomTowers(s, rng);
+      try {
+        arrangeScene(rig.world, s, t, 1000 + i);
+      } catch (const std::runtime_error&) {
+        ++out.arrange_failed;
+        continue;
+      }
+    }
+    // Scored against physics, whatever was asked for.
+    const State truth = rig.world.trueState();
+    out.held += truth.holding() != State::kNone;
+    out.lost += truth.ee() == d.lost();
+    for (int x = 0; x < d.numPayloads(); ++x) out.ground += truth.support(x) == d.ground();
+    ++out.states;
+    const Perception p = rig.perceiver.perceive(rig.views(noise), &truth);
+    out.confusion.add(pegaso::perceptsOf(d, truth), p.percepts);
+  }
+  return out;
+}
 
 // Every scenario shipped in scenarios/, in name order.
 inline std::vector<std::filesystem::path> shippedScenarios() {

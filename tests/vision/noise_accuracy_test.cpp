@@ -1,0 +1,36 @@
+// Accuracy under depth noise: every shipped scenario's initial scene and
+// random rearrangements of it, seen with seeded per-pixel Gaussian depth
+// noise of sigma 2 mm (real RGB-D sensors have 1-5 mm). Every percept type
+// must keep precision and recall 0.95.
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "vision_fixtures.h"
+
+namespace pegaso::vision {
+namespace {
+
+constexpr int kStatesPerScenario = 20;
+
+TEST(NoisyAccuracy, DepthNoiseOf2MmKeepsEveryPerceptTypeAt095) {
+  testing::Scored all;
+  std::mt19937_64 noise(2024);
+  for (const auto& path : testing::shippedScenarios()) {
+    Scenario s = loadScenario(path);
+    s.vision.noise = {0, 0.002};
+    const testing::Scored mine = testing::scoreScenario(s, kStatesPerScenario, &noise);
+    std::cout << path.filename().string() << ":\n" << mine.confusion.table();
+    all.add(mine);
+  }
+  std::cout << "all " << all.states << " states:\n" << all.confusion.table();
+  EXPECT_GE(all.held, 5);
+  for (int k = 0; k < 4; ++k) {
+    const auto kind = static_cast<PerceptKind>(k);
+    EXPECT_GE(all.confusion.precision(kind), 0.95) << kindName(kind);
+    EXPECT_GE(all.confusion.recall(kind), 0.95) << kindName(kind);
+  }
+}
+
+}  // namespace
+}  // namespace pegaso::vision
