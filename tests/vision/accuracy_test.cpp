@@ -30,11 +30,7 @@ TEST(Accuracy, EveryPerceptTypeReachesPrecisionAndRecallOf0995) {
   EXPECT_GE(all.held, 10);
   EXPECT_GE(all.lost, 10);
   EXPECT_GE(all.ground, 20);
-  for (int k = 0; k < 4; ++k) {
-    const auto kind = static_cast<PerceptKind>(k);
-    EXPECT_GE(all.confusion.precision(kind), 0.995) << kindName(kind);
-    EXPECT_GE(all.confusion.recall(kind), 0.995) << kindName(kind);
-  }
+  testing::expectEveryKindAtLeast(all.confusion, 0.995);
 }
 
 }  // namespace

@@ -25,11 +25,7 @@ TEST(NoisyAccuracy, DepthNoiseOf2MmKeepsEveryPerceptTypeAt095) {
   }
   std::cout << "all " << all.states << " states:\n" << all.confusion.table();
   EXPECT_GE(all.held, 5);
-  for (int k = 0; k < 4; ++k) {
-    const auto kind = static_cast<PerceptKind>(k);
-    EXPECT_GE(all.confusion.precision(kind), 0.95) << kindName(kind);
-    EXPECT_GE(all.confusion.recall(kind), 0.95) << kindName(kind);
-  }
+  testing::expectEveryKindAtLeast(all.confusion, 0.95);
 }
 
 }  // namespace

@@ -1,6 +1,9 @@
 // What the rendered vision tests share: a scenario's world, settled, with
-// its renderer and perceiver; the shipped scenarios; scenes built in code.
+// its renderer and perceiver; the shipped scenarios; scenes built in code;
+// percepts scored against physics.
 #pragma once
+
+#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <random>
@@ -79,6 +82,15 @@ inline Scored scoreScenario(const Scenario& s, int draws, std::mt19937_64* noise
     out.confusion.add(pegaso::perceptsOf(d, truth), p.percepts);
   }
   return out;
+}
+
+// Every percept type reaches `at_least` in both precision and recall.
+inline void expectEveryKindAtLeast(const Confusion& c, double at_least) {
+  for (int k = 0; k < 4; ++k) {
+    const auto kind = static_cast<PerceptKind>(k);
+    EXPECT_GE(c.precision(kind), at_least) << kindName(kind);
+    EXPECT_GE(c.recall(kind), at_least) << kindName(kind);
+  }
 }
 
 // Every scenario shipped in scenarios/, in name order.
