@@ -123,14 +123,8 @@ void noiseSweep(benchmark::State& state, double rgb_sigma, double depth_sigma) {
     c = {};
     std::mt19937_64 rng(77);
     for (const Scene& scene : scenes) {
-      // Deep copies: a cv::Mat copy shares its pixels, and the noise would
-      // pile up in the shared scenes from one sweep point to the next.
-      std::vector<vision::View> views = scene.views;
-      for (auto& v : views) {
-        v.bgr = v.bgr.clone();
-        v.depth = v.depth.clone();
-        vision::addNoise(v, {rgb_sigma, depth_sigma}, rng);
-      }
+      std::vector<vision::View> views = scene.views;  // addNoise leaves the scenes' pixels be
+      for (auto& v : views) vision::addNoise(v, {rgb_sigma, depth_sigma}, rng);
       const vision::Perception p = r.perceiver.perceive(views, &scene.truth);
       c.add(perceptsOf(d, scene.truth), p.percepts);
     }

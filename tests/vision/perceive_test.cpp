@@ -122,6 +122,16 @@ TEST(Noise, TheSameSeedGivesTheSameImagesAndAnotherSeedOthers) {
     EXPECT_GT(mean, 1.0);
     EXPECT_LT(mean, 3.5);
   }
+  // A copy of a view shares its pixels: the noise goes into new images.
+  std::vector<View> shared = clean;
+  for (auto& v : shared) addNoise(v, s.vision.noise, a);
+  const auto again = rig.views();
+  for (size_t i = 0; i < clean.size(); ++i) {
+    EXPECT_GT(cv::norm(shared[i].bgr, clean[i].bgr, cv::NORM_INF), 0);
+    EXPECT_GT(cv::norm(shared[i].depth, clean[i].depth, cv::NORM_INF), 0);
+    EXPECT_EQ(cv::norm(clean[i].bgr, again[i].bgr, cv::NORM_INF), 0);
+    EXPECT_EQ(cv::norm(clean[i].depth, again[i].depth, cv::NORM_INF), 0);
+  }
   // Mild noise leaves the initial scene's percepts as they are.
   const State truth = rig.world.trueState();
   const Perception p = rig.perceiver.perceive(va, &truth);
