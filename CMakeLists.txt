@@ -35,6 +35,16 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# Debian's mujoco target names /usr/include/libqhull_r/, which exists only with
+# libqhull-dev; keep the include directories that exist.
+get_target_property(_mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+set(_existing)
+foreach(dir ${_mujoco_includes})
+  if(EXISTS "${dir}")
+    list(APPEND _existing "${dir}")
+  endif()
+endforeach()
+set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_existing}")
 
 # One library per folder from its *.cpp files (main.cpp excepted).
 function(pegaso_library name)

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "controller/planner.h"
+#include "controller/planner/planner.h"
 #include "reasoning/event.h"
 #include "sim/executor.h"
 #include "sim/injector.h"

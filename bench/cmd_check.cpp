@@ -6,7 +6,7 @@
 #include <string>
 
 #include "bench/command.h"
-#include "bench/scenario_yaml.h"
+#include "bench/scenario/yaml.h"
 
 namespace pegaso::cli {
 namespace {
@@ -27,7 +27,7 @@ std::string count(size_t n, const std::string& what) {
   return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
 }
 
-std::string summary(const Scenario& s, bool json) {
+std::string summary(const ScenarioFile& s, bool json) {
   if (json) {
     nlohmann::json j;
     j["ok"] = true;
@@ -64,7 +64,7 @@ void addCheck(CLI::App& app, Runner* selected) {
   cmd->add_flag("--json", opts->json, "print one JSON object")->excludes(resolved);
   cmd->callback([selected, opts] {
     *selected = [opts] {
-      Scenario s = loadScenario(opts->scenario);
+      ScenarioFile s = loadScenario(opts->scenario);
       // Everything is computed before anything is printed: no partial output.
       std::string text = opts->resolved ? dumpScenarioYaml(s) : summary(s, opts->json);
       std::cout << text << std::flush;

@@ -9,8 +9,8 @@
 #include <string>
 
 #include "bench/command.h"
-#include "bench/scenario_yaml.h"
-#include "bench/state_json.h"
+#include "bench/scenario/yaml.h"
+#include "bench/scenario/state_json.h"
 #include "reasoning/diagnosis.h"
 
 namespace pegaso::cli {
@@ -87,7 +87,7 @@ void addDiagnose(CLI::App& app, Runner* selected) {
   cmd->add_flag("--json", opts->json, "print one JSON object");
   cmd->callback([selected, opts] {
     *selected = [opts] {
-      Scenario s = loadScenario(opts->scenario);
+      ScenarioFile s = loadScenario(opts->scenario);
       Domain d = Domain::fromScenario(s);
       FailureModel model = FailureModel::fromSpec(d, s.model);
       Preference pref =

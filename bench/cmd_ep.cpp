@@ -9,9 +9,9 @@
 #include <string>
 
 #include "bench/command.h"
-#include "bench/scenario_yaml.h"
-#include "bench/state_json.h"
-#include "controller/golog_goal.h"
+#include "bench/scenario/yaml.h"
+#include "bench/scenario/state_json.h"
+#include "controller/golog/goal.h"
 #include "reasoning/error.h"
 #include "reasoning/expected_probability.h"
 #include "reasoning/term.h"
@@ -87,7 +87,7 @@ void addEp(CLI::App& app, Runner* selected) {
   cmd->add_flag("--json", opts->json, "print one JSON object");
   cmd->callback([selected, opts] {
     *selected = [opts] {
-      Scenario s = loadScenario(opts->scenario);
+      ScenarioFile s = loadScenario(opts->scenario);
       Domain d = Domain::fromScenario(s);
       FailureModel model = FailureModel::fromSpec(d, s.model);
       State s0 = State::initial(d, s);

@@ -16,8 +16,8 @@
 #include "bench/acting.h"
 #include "bench/command.h"
 #include "bench/output.h"
-#include "bench/scenario_yaml.h"
-#include "bench/state_json.h"
+#include "bench/scenario/yaml.h"
+#include "bench/scenario/state_json.h"
 #include "sim/renderer.h"
 
 namespace pegaso::cli {
@@ -46,7 +46,7 @@ nlohmann::json actionJson(const Domain& d, const ActionReport& r) {
 }
 
 int exec(const ExecOptions& o) {
-  const Scenario s = loadScenario(o.scenario);
+  const ScenarioFile s = loadScenario(o.scenario);
   const uint64_t seed = o.seed.value_or(s.seed);
   const Domain d = Domain::fromScenario(s);
   const Plan plan = parsePlan(d, o.plan);
@@ -54,7 +54,7 @@ int exec(const ExecOptions& o) {
       o.out.empty() ? std::filesystem::path("out") / s.name : std::filesystem::path(o.out);
 
   // Everything is computed before anything is written or printed.
-  sim::World world(s, seed);
+  sim::World world(s, s.sim, s.vision, seed);
   world.settle();
   Actor actor(s, world, seed);
   std::unique_ptr<sim::Renderer> renderer;

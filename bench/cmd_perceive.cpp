@@ -15,8 +15,8 @@
 #include "bench/command.h"
 #include "bench/output.h"
 #include "bench/perceive_scene.h"
-#include "bench/scenario_yaml.h"
-#include "bench/state_json.h"
+#include "bench/scenario/yaml.h"
+#include "bench/scenario/state_json.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
 #include "vision/annotate.h"
@@ -139,9 +139,9 @@ void addPerceive(CLI::App& app, Runner* selected) {
   cmd->add_option("--out", opts->out, "folder for the annotated image perceive.png");
   cmd->callback([selected, opts] {
     *selected = [opts] {
-      Scenario s = loadScenario(opts->scenario);
+      ScenarioFile s = loadScenario(opts->scenario);
       const uint64_t seed = opts->seed.value_or(s.seed);
-      sim::World world(s, seed);
+      sim::World world(s, s.sim, s.vision, seed);
       world.settle();
       sim::Renderer renderer(world.model());
       std::mt19937_64 rng(seed);

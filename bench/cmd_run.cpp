@@ -12,8 +12,8 @@
 
 #include "bench/command.h"
 #include "bench/output.h"
-#include "bench/scenario_yaml.h"
-#include "bench/state_json.h"
+#include "bench/scenario/yaml.h"
+#include "bench/scenario/state_json.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
 
@@ -32,14 +32,14 @@ double secondsSince(std::chrono::steady_clock::time_point t) {
 }
 
 int run(const RunOptions& o) {
-  const Scenario s = loadScenario(o.scenario);
+  const ScenarioFile s = loadScenario(o.scenario);
   const uint64_t seed = o.seed.value_or(s.seed);
   const std::filesystem::path out =
       o.out.empty() ? std::filesystem::path("out") / s.name : std::filesystem::path(o.out);
 
   // Everything is computed before anything is written: no partial output.
   auto t0 = std::chrono::steady_clock::now();
-  sim::World world(s, seed);
+  sim::World world(s, s.sim, s.vision, seed);
   const double build = secondsSince(t0);
   t0 = std::chrono::steady_clock::now();
   world.settle();

@@ -9,9 +9,9 @@
 #include <string>
 
 #include "bench/command.h"
-#include "bench/scenario_yaml.h"
-#include "controller/golog_parser.h"
-#include "controller/task_choice.h"
+#include "bench/scenario/yaml.h"
+#include "controller/golog/parser.h"
+#include "controller/golog/task_choice.h"
 
 namespace pegaso::cli {
 namespace {
@@ -46,7 +46,7 @@ std::string fixed(double v) {
   return buf;
 }
 
-std::string toText(const Domain& d, const Scenario& s, const golog::Goal& goal,
+std::string toText(const Domain& d, const ScenarioFile& s, const golog::Goal& goal,
                    const TaskChoice& c) {
   std::ostringstream out;
   out << s.name << ": goal " << goal.text(d) << "\n";
@@ -81,7 +81,7 @@ void addTasks(CLI::App& app, Runner* selected) {
   cmd->add_flag("--json", opts->json, "print one JSON object");
   cmd->callback([selected, opts] {
     *selected = [opts] {
-      Scenario s = loadScenario(opts->scenario);
+      ScenarioFile s = loadScenario(opts->scenario);
       Domain d = Domain::fromScenario(s);
       golog::Library lib = golog::loadLibrary(s.tasks_path, d);
       golog::Goal goal = golog::Goal::fromScenario(d, s);

@@ -59,7 +59,7 @@ vision::SceneSpec visionScene(const Scenario& s, const sim::World& w) {
   return spec;
 }
 
-std::vector<vision::View> renderViews(sim::Renderer& r, sim::World& w, const Scenario& s,
+std::vector<vision::View> renderViews(sim::Renderer& r, sim::World& w, const ScenarioFile& s,
                                       std::mt19937_64* rng) {
   std::vector<vision::View> views;
   for (const std::string& cam : s.vision.cameras) {

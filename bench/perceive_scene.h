@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-#include "reasoning/scenario.h"
+#include "bench/scenario/scenario_file.h"
 #include "reasoning/state.h"
 #include "sim/frame.h"
 #include "sim/renderer.h"
@@ -28,7 +28,7 @@ vision::SceneSpec visionScene(const Scenario& s, const sim::World& w);
 // The scenario's cameras (vision.cameras at vision.width x height) as
 // views of the world now; with `rng`, the scenario's vision.noise is added
 // from it (vision/noise.h).
-std::vector<vision::View> renderViews(sim::Renderer& r, sim::World& w, const Scenario& s,
+std::vector<vision::View> renderViews(sim::Renderer& r, sim::World& w, const ScenarioFile& s,
                                       std::mt19937_64* rng = nullptr);
 
 struct RandomStateOptions {

@@ -1,5 +1,7 @@
-// The scenario as plain data: what a scenario file says, fully resolved.
-// Loading it from YAML is bench/'s job; everything below bench/ reads this.
+// The scenario as plain data, fully resolved: the world, its initial state,
+// the goal, the task library and the failure model. The settings of the
+// simulator, vision and controller live with the layer that reads each;
+// bench/scenario/ loads a whole scenario file.
 #pragma once
 
 #include <array>
@@ -74,35 +76,6 @@ struct ModelSpec {
   bool operator==(const ModelSpec&) const = default;
 };
 
-struct ControllerSpec {
-  double min_safety = 0.0;
-  int max_tasks = 20;
-  int max_depth = 12;
-  int max_traces = 10000;
-  std::string observe = "after_task";
-  bool operator==(const ControllerSpec&) const = default;
-};
-
-struct NoiseSpec {
-  double rgb_sigma = 0;
-  double depth_sigma = 0;
-  bool operator==(const NoiseSpec&) const = default;
-};
-
-struct VisionSpec {
-  std::vector<std::string> cameras{"top", "side"};
-  int width = 640;
-  int height = 480;
-  NoiseSpec noise;
-  bool operator==(const VisionSpec&) const = default;
-};
-
-struct SimSpec {
-  double timestep = 0.002;
-  std::array<double, 3> gravity{0, 0, -9.81};
-  bool operator==(const SimSpec&) const = default;
-};
-
 struct Scenario {
   std::string file;  // the file it was loaded from
   std::string name;
@@ -125,10 +98,6 @@ struct Scenario {
   ModelSpec model;
   std::optional<ModelSpec> injection;  // nullopt: inject the model
   const ModelSpec& injected() const { return injection ? *injection : model; }
-
-  ControllerSpec controller;
-  VisionSpec vision;
-  SimSpec sim;
 
   const PayloadSpec* payload(const std::string& n) const;
   const LandmarkSpec* landmark(const std::string& n) const;

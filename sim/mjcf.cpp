@@ -170,7 +170,7 @@ Vec3 boxCentre(const std::vector<Vec3>& points) {
   return {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
 }
 
-void cameras(std::ostringstream& x, const Scenario& s) {
+void cameras(std::ostringstream& x, const Scenario& s, const RenderSpec& render) {
   // What both cameras must hold in view: the pallet's surface and, above
   // every slot, a tower of kArmReachHeight.
   std::vector<Vec3> points;
@@ -184,7 +184,7 @@ void cameras(std::ostringstream& x, const Scenario& s) {
   // The side camera also shows the tool at home, grapple and all.
   std::vector<Vec3> side = points;
   for (double dz : {-0.06, 0.06}) side.push_back({kHomeTip[0], kHomeTip[1], kHomeTip[2] + dz});
-  const double aspect = static_cast<double>(s.vision.width) / std::max(1, s.vision.height);
+  const double aspect = static_cast<double>(render.width) / std::max(1, render.height);
   const double deg = M_PI / 180;
   const struct {
     const char* name;
@@ -217,15 +217,16 @@ const std::string& armMjcf() {
   return text;
 }
 
-std::string buildMjcf(const Scenario& s, uint64_t seed) {
+std::string buildMjcf(const Scenario& s, const SimSpec& sim, const RenderSpec& render,
+                      uint64_t seed) {
   const std::vector<Vec3> at = initialPositions(s, seed);
-  const int offwidth = std::max(s.vision.width, 1280), offheight = std::max(s.vision.height, 960);
+  const int offwidth = std::max(render.width, 1280), offheight = std::max(render.height, 960);
   std::ostringstream x;
   x << "<mujoco model=\"" << attr(s.name.empty() ? "pegaso" : s.name) << "\">\n"
     << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
-    << "  <option timestep=\"" << num(s.sim.timestep)
+    << "  <option timestep=\"" << num(sim.timestep)
     << "\" jacobian=\"sparse\" cone=\"elliptic\" gravity=\""
-    << nums({s.sim.gravity[0], s.sim.gravity[1], s.sim.gravity[2]})
+    << nums({sim.gravity[0], sim.gravity[1], sim.gravity[2]})
     << "\">\n"
     // Flat faces on flat faces need several contact points to stand.
     << "    <flag multiccd=\"enable\"/>\n  </option>\n"
@@ -245,7 +246,7 @@ std::string buildMjcf(const Scenario& s, uint64_t seed) {
     << "\" dir=\"0 0 -1\" diffuse=\"0.5 0.5 0.5\" specular=\"0 0 0\"/>\n";
   pallet(x, s);
   payloads(x, s, at);
-  cameras(x, s);
+  cameras(x, s, render);
   x << "  </worldbody>\n  <equality>\n";
   for (const auto& p : s.payloads)
     x << "    <weld name=\"" << attr(graspName(p.name)) << "\" body1=\"gripper\" body2=\""
@@ -259,8 +260,9 @@ std::string buildMjcf(const Scenario& s, uint64_t seed) {
   return x.str();
 }
 
-std::map<std::string, std::string> mjcfFiles(const Scenario& s, uint64_t seed) {
-  return {{kWorldFile, buildMjcf(s, seed)}, {kArmFile, armMjcf()}};
+std::map<std::string, std::string> mjcfFiles(const Scenario& s, const SimSpec& sim,
+                                             const RenderSpec& render, uint64_t seed) {
+  return {{kWorldFile, buildMjcf(s, sim, render, seed)}, {kArmFile, armMjcf()}};
 }
 
 }  // namespace pegaso::sim

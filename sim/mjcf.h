@@ -8,6 +8,7 @@
 #include <string>
 
 #include "reasoning/scenario.h"
+#include "sim/settings.h"
 
 namespace pegaso::sim {
 
@@ -28,12 +29,14 @@ std::string landmarkSiteName(const std::string& l);
 
 // The text of world.xml for the scenario; `seed` places its ground payloads
 // (sim/layout.h). Throws InputError when they find no room.
-std::string buildMjcf(const Scenario& s, uint64_t seed);
+std::string buildMjcf(const Scenario& s, const SimSpec& sim, const RenderSpec& render,
+                      uint64_t seed);
 
 // The text of assets/arm.xml.
 const std::string& armMjcf();
 
 // Both files, ready for loadModel(files, kWorldFile).
-std::map<std::string, std::string> mjcfFiles(const Scenario& s, uint64_t seed);
+std::map<std::string, std::string> mjcfFiles(const Scenario& s, const SimSpec& sim,
+                                             const RenderSpec& render, uint64_t seed);
 
 }  // namespace pegaso::sim

@@ -8,8 +8,8 @@
 
 namespace pegaso::sim {
 
-World::World(const Scenario& s, uint64_t seed)
-    : domain_(Domain::fromScenario(s)), seed_(seed), mjcf_(buildMjcf(s, seed)) {
+World::World(const Scenario& s, const SimSpec& sim, const RenderSpec& render, uint64_t seed)
+    : domain_(Domain::fromScenario(s)), seed_(seed), mjcf_(buildMjcf(s, sim, render, seed)) {
   installMujocoHooks();
   model_ = loadModel({{kWorldFile, mjcf_}, {kArmFile, armMjcf()}}, kWorldFile);
   data_ = makeData(model_.get());

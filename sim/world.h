@@ -11,6 +11,7 @@
 #include "reasoning/scenario.h"
 #include "reasoning/state.h"
 #include "sim/mujoco_handles.h"
+#include "sim/settings.h"
 #include "sim/truth.h"
 
 namespace pegaso::sim {
@@ -25,7 +26,7 @@ class World {
   // arm at l0 holding its pose, payloads as the initial towers. Throws
   // InputError when the ground payloads find no room, MujocoError when the
   // model does not compile.
-  World(const Scenario& s, uint64_t seed);
+  World(const Scenario& s, const SimSpec& sim, const RenderSpec& render, uint64_t seed);
   World(World&&) noexcept = default;
   World& operator=(World&&) noexcept = default;
 

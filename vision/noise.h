@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "reasoning/scenario.h"
+#include "vision/settings.h"
 #include "vision/camera.h"
 
 namespace pegaso::vision {

@@ -11,15 +11,15 @@
 #include <ctime>
 
 #include "bench/acting.h"
-#include "bench/scenario_yaml.h"
+#include "bench/scenario/yaml.h"
 
 namespace pegaso {
 namespace {
 
 constexpr const char* kPlan = "goTo(p3); grasp(p3); moveTo(p3,l3); goTo(l0)";
 
-Scenario scenario() {
-  Scenario s = loadScenario(PEGASO_SOURCE_DIR "/scenarios/express_pallet.yaml");
+ScenarioFile scenario() {
+  ScenarioFile s = loadScenario(PEGASO_SOURCE_DIR "/scenarios/express_pallet.yaml");
   ModelSpec m = s.model;
   for (SuccessSpec* p : {&m.goTo, &m.grasp, &m.moveTo}) p->p = 1.0;
   s.injection = m;
@@ -46,13 +46,13 @@ double rawSteps(const mjModel* m, const mjData* start, int n) {
 
 // Action `range(0)` of the plan, from the state the earlier ones reach.
 void BM_Action(benchmark::State& state) {
-  const Scenario s = scenario();
+  const ScenarioFile s = scenario();
   const Plan plan = parsePlan(Domain::fromScenario(s), kPlan);
   const size_t index = static_cast<size_t>(state.range(0));
   double wall = 0, cpu = 0, planner = 0, raw = 0, sim = 0, steps = 0;
   for (auto _ : state) {
     state.PauseTiming();
-    sim::World w(s, 1);
+    sim::World w(s, s.sim, s.vision, 1);
     w.settle();
     Actor actor(s, w, 1);
     for (size_t i = 0; i < index; ++i) actor.execute(plan[i]);
@@ -87,10 +87,10 @@ BENCHMARK(BM_Action)->DenseRange(0, 3)->Iterations(8)->Unit(benchmark::kMillisec
 
 // findPath alone for action `range(0)`, in the state the earlier ones reach.
 void BM_FindPath(benchmark::State& state) {
-  const Scenario s = scenario();
+  const ScenarioFile s = scenario();
   const Plan plan = parsePlan(Domain::fromScenario(s), kPlan);
   const size_t index = static_cast<size_t>(state.range(0));
-  sim::World w(s, 1);
+  sim::World w(s, s.sim, s.vision, 1);
   w.settle();
   Actor actor(s, w, 1);
   for (size_t i = 0; i < index; ++i) actor.execute(plan[i]);
@@ -111,12 +111,12 @@ BENCHMARK(BM_FindPath)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 
 // The whole pick-and-place (goTo, grasp, moveTo; then home): simulated seconds.
 void BM_PickAndPlace(benchmark::State& state) {
-  const Scenario s = scenario();
+  const ScenarioFile s = scenario();
   const Plan plan = parsePlan(Domain::fromScenario(s), kPlan);
   double pick_place = 0, total = 0;
   for (auto _ : state) {
     state.PauseTiming();
-    sim::World w(s, 1);
+    sim::World w(s, s.sim, s.vision, 1);
     w.settle();
     Actor actor(s, w, 1);
     state.ResumeTiming();

@@ -5,7 +5,7 @@
 // distinct final states.
 #include <benchmark/benchmark.h>
 
-#include "bench/scenario_yaml.h"
+#include "bench/scenario/yaml.h"
 #include "reasoning/diagnosis.h"
 #include "reasoning/expected_probability.h"
 #include "tests/reasoning/leaf_oracle.h"
@@ -16,7 +16,7 @@ namespace {
 // scenarios/large.yaml: l1: [p1, p2, p3], l2: [p4, p5, p6], l3: [p7, p8];
 // goal l4: [p1, p5, p3, p7], l5: [p2, p6, p4, p8]; its model.
 struct Large {
-  Scenario scenario = loadScenario(PEGASO_SOURCE_DIR "/scenarios/large.yaml");
+  ScenarioFile scenario = loadScenario(PEGASO_SOURCE_DIR "/scenarios/large.yaml");
   Domain d = Domain::fromScenario(scenario);
   State s0 = State::initial(d, scenario);
   FailureModel m = FailureModel::fromSpec(d, scenario.model);

@@ -5,20 +5,20 @@
 // at 640x480 and 320x240. Counters: steps/s, frames/s.
 #include <benchmark/benchmark.h>
 
-#include "bench/scenario_yaml.h"
+#include "bench/scenario/yaml.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
 
 namespace pegaso {
 namespace {
 
-const Scenario& expressPallet() {
-  static const Scenario s = loadScenario(PEGASO_SOURCE_DIR "/scenarios/express_pallet.yaml");
+const ScenarioFile& expressPallet() {
+  static const ScenarioFile s = loadScenario(PEGASO_SOURCE_DIR "/scenarios/express_pallet.yaml");
   return s;
 }
 
 void BM_MjStep(benchmark::State& state) {
-  sim::World w(expressPallet(), expressPallet().seed);
+  sim::World w(expressPallet(), expressPallet().sim, expressPallet().vision, expressPallet().seed);
   w.settle();
   const mjModel* m = w.model();
   mjData* d = w.data();
@@ -29,7 +29,7 @@ BENCHMARK(BM_MjStep);
 
 // World::step(n) for n = 1 and 100: the bench's overhead over mj_step.
 void BM_WorldStep(benchmark::State& state) {
-  sim::World w(expressPallet(), expressPallet().seed);
+  sim::World w(expressPallet(), expressPallet().sim, expressPallet().vision, expressPallet().seed);
   w.settle();
   const int n = static_cast<int>(state.range(0));
   for (auto _ : state) w.step(n);
@@ -40,14 +40,14 @@ BENCHMARK(BM_WorldStep)->Arg(1)->Arg(100);
 
 void BM_BuildWorld(benchmark::State& state) {
   for (auto _ : state) {
-    sim::World w(expressPallet(), expressPallet().seed);
+    sim::World w(expressPallet(), expressPallet().sim, expressPallet().vision, expressPallet().seed);
     benchmark::DoNotOptimize(w.data());
   }
 }
 BENCHMARK(BM_BuildWorld)->Unit(benchmark::kMillisecond);
 
 void BM_TrueState(benchmark::State& state) {
-  sim::World w(expressPallet(), expressPallet().seed);
+  sim::World w(expressPallet(), expressPallet().sim, expressPallet().vision, expressPallet().seed);
   w.settle();
   for (auto _ : state) benchmark::DoNotOptimize(w.trueState());
 }
@@ -55,7 +55,7 @@ BENCHMARK(BM_TrueState);
 
 // One frame: args width, height, camera (0 top, 1 side).
 void BM_Render(benchmark::State& state) {
-  sim::World w(expressPallet(), expressPallet().seed);
+  sim::World w(expressPallet(), expressPallet().sim, expressPallet().vision, expressPallet().seed);
   w.settle();
   sim::Renderer r(w.model());
   const int width = static_cast<int>(state.range(0)), height = static_cast<int>(state.range(1));

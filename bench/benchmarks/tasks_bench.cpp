@@ -5,15 +5,15 @@
 // figure to keep under 50 ms: the median of BM_ChooseTaskLarge/initial.
 #include <benchmark/benchmark.h>
 
-#include "bench/scenario_yaml.h"
-#include "controller/golog_parser.h"
-#include "controller/task_choice.h"
+#include "bench/scenario/yaml.h"
+#include "controller/golog/parser.h"
+#include "controller/golog/task_choice.h"
 
 namespace pegaso {
 namespace {
 
 struct Large {
-  Scenario sc = loadScenario(std::string(PEGASO_SOURCE_DIR) + "/scenarios/large.yaml");
+  ScenarioFile sc = loadScenario(std::string(PEGASO_SOURCE_DIR) + "/scenarios/large.yaml");
   Domain d = Domain::fromScenario(sc);
   golog::Library lib = golog::loadLibrary(sc.tasks_path, d);
   golog::Goal goal = golog::Goal::fromScenario(d, sc);

@@ -13,7 +13,7 @@
 
 #include "bench/arrange_scene.h"
 #include "bench/perceive_scene.h"
-#include "bench/scenario_yaml.h"
+#include "bench/scenario/yaml.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
 #include "vision/noise.h"
@@ -32,7 +32,7 @@ struct Scene {
 struct Rig {
   explicit Rig(const std::string& file)
       : s(loadScenario(PEGASO_SOURCE_DIR "/scenarios/" + file)),
-        world(s, 1),
+        world(s, s.sim, s.vision, 1),
         renderer(world.model()),
         perceiver(visionScene(s, world)) {
     world.settle();
@@ -44,7 +44,7 @@ struct Rig {
     arrangeScene(world, s, randomTowers(s, rng, o), seed);
     return scene();
   }
-  Scenario s;
+  ScenarioFile s;
   sim::World world;
   sim::Renderer renderer;
   vision::Perceiver perceiver;

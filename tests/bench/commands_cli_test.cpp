@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "bench/scenario_yaml.h"
-#include "bench/state_json.h"
+#include "bench/scenario/yaml.h"
+#include "bench/scenario/state_json.h"
 #include "reasoning/diagnosis.h"
 #include "reasoning/expected_probability.h"
 #include "tests/bench/cli_runner.h"
@@ -32,7 +32,7 @@ const std::string kPicked =
     R"({"towers": {"l1": ["p1","p2"], "l2": ["p4","p5","p6"], "l3": ["p3"]}, "holding": null, "ee": "p3"})";
 
 struct World {
-  Scenario s = loadScenario(kScenario);
+  ScenarioFile s = loadScenario(kScenario);
   Domain d = Domain::fromScenario(s);
   State s0 = State::initial(d, s);
   FailureModel m = FailureModel::fromSpec(d, s.model);

@@ -1,4 +1,4 @@
-// `pegaso check` as a user runs it: every bad file under tests/data/ exits 2
+// `pegaso check` as a user runs it: every bad file under tests/bench/scenario/data/ exits 2
 // with one message naming its file and line and nothing on stdout; the
 // shipped scenarios pass, and their resolved form loads to the same scenario.
 #include <gmock/gmock.h>
@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "bench/scenario_yaml.h"
+#include "bench/scenario/yaml.h"
 #include "reasoning/error.h"
 #include "tests/bench/cli_runner.h"
 
@@ -24,7 +24,7 @@ using testing_cli::shellQuote;
 
 std::vector<fs::path> badFiles() {
   std::vector<fs::path> files;
-  for (auto& e : fs::directory_iterator(fs::path(PEGASO_SOURCE_DIR) / "tests" / "data"))
+  for (auto& e : fs::directory_iterator(fs::path(PEGASO_SOURCE_DIR) / "tests" / "bench" / "scenario" / "data"))
     if (e.path().extension() == ".yaml") files.push_back(e.path());
   std::sort(files.begin(), files.end());
   return files;
@@ -63,7 +63,7 @@ TEST(CheckCommand, EveryBadFileExitsTwoWithFileAndLine) {
 }
 
 TEST(CheckCommand, ResolvedOfABadFilePrintsNothing) {
-  auto f = fs::path(PEGASO_SOURCE_DIR) / "tests" / "data" / "goal_cycle.yaml";
+  auto f = fs::path(PEGASO_SOURCE_DIR) / "tests" / "bench" / "scenario" / "data" / "goal_cycle.yaml";
   Result r = pegaso("check --resolved " + shellQuote(f.string()));
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.out, "");
@@ -88,7 +88,7 @@ TEST(CheckCommand, ShippedScenariosPass) {
   for (const char* name : {"express_pallet", "single", "large"}) {
     SCOPED_TRACE(name);
     std::string file = std::string(PEGASO_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
-    Scenario s = loadScenario(file);
+    ScenarioFile s = loadScenario(file);
 
     Result text = pegaso("check " + shellQuote(file));
     EXPECT_EQ(text.code, 0);

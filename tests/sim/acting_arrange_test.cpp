@@ -5,14 +5,14 @@
 #include <ostream>
 
 #include "bench/arrange_scene.h"
-#include "bench/scenario_yaml.h"
+#include "bench/scenario/yaml.h"
 #include "reasoning/error.h"
 #include "sim/arrange.h"
 
 namespace pegaso {
 namespace {
 
-Scenario expressPallet() {
+ScenarioFile expressPallet() {
   return loadScenario(std::string(PEGASO_SOURCE_DIR) + "/scenarios/express_pallet.yaml");
 }
 
@@ -26,8 +26,8 @@ void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 class ArrangeTest : public ::testing::TestWithParam<Case> {};
 
 TEST_P(ArrangeTest, TrueStateIsTheArrangedState) {
-  const Scenario s = expressPallet();
-  sim::World w(s, 3);
+  const ScenarioFile s = expressPallet();
+  sim::World w(s, s.sim, s.vision, 3);
   const Towers& t = GetParam().towers;
   arrangeScene(w, s, t, 17);
   EXPECT_EQ(w.trueTowers(), t) << w.trueState().toString(w.domain());
@@ -49,20 +49,20 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(Arrange, SameSeedSamePoses) {
-  const Scenario s = expressPallet();
+  const ScenarioFile s = expressPallet();
   const Towers t{{{"l1", {"p1", "p2"}}}, {"p3", "p4", "p5", "p6"}, "", "l0"};
-  sim::World a(s, 3), b(s, 3);
+  sim::World a(s, s.sim, s.vision, 3), b(s, 3);
   sim::placePayloads(a, t, 5);
   sim::placePayloads(b, t, 5);
   for (int i = 0; i < a.model()->nq; ++i) EXPECT_EQ(a.data()->qpos[i], b.data()->qpos[i]);
-  sim::World c(s, 3);
+  sim::World c(s, s.sim, s.vision, 3);
   sim::placePayloads(c, t, 6);
   EXPECT_NE(a.payloadExtent(2).centre, c.payloadExtent(2).centre);
 }
 
 TEST(Arrange, RejectsANonState) {
-  const Scenario s = expressPallet();
-  sim::World w(s, 3);
+  const ScenarioFile s = expressPallet();
+  sim::World w(s, s.sim, s.vision, 3);
   const Towers t{{{"l1", {"p1", "p2", "p1"}}}, {"p3", "p4", "p5", "p6"}, "", "l0"};
   EXPECT_THROW(arrangeScene(w, s, t, 1), InputError);
 }

@@ -5,9 +5,9 @@
 #include <gtest/gtest.h>
 
 #include "bench/acting.h"
-#include "bench/scenario_yaml.h"
-#include "controller/golog_parser.h"
-#include "controller/task_choice.h"
+#include "bench/scenario/yaml.h"
+#include "controller/golog/parser.h"
+#include "controller/golog/task_choice.h"
 
 namespace pegaso {
 namespace {
@@ -23,14 +23,14 @@ ModelSpec alwaysSucceeds(ModelSpec m) {
 class ActingGoal : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ActingGoal, TopRankedTasksReachTheGoalInPhysics) {
-  Scenario s = loadScenario(std::string(PEGASO_SOURCE_DIR) + "/scenarios/" + GetParam());
+  ScenarioFile s = loadScenario(std::string(PEGASO_SOURCE_DIR) + "/scenarios/" + GetParam());
   s.injection = alwaysSucceeds(s.injected());
   const Domain d = Domain::fromScenario(s);
   const golog::Library lib = golog::loadLibrary(s.tasks_path, d);
   const golog::Goal goal = golog::Goal::fromScenario(d, s);
   const FailureModel model = FailureModel::fromSpec(d, s.model);  // as `pegaso tasks` ranks
   const TaskChoiceSettings settings = TaskChoiceSettings::fromSpec(s.controller);
-  sim::World w(s, s.seed);
+  sim::World w(s, s.sim, s.vision, s.seed);
   w.settle();
   Actor actor(s, w, s.seed);
   ASSERT_EQ(actor.initial(), State::initial(d, s));

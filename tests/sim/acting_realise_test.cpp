@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "bench/acting.h"
-#include "bench/scenario_yaml.h"
+#include "bench/scenario/yaml.h"
 #include "sim/arm_geometry.h"
 #include "sim/realise.h"
 #include "sim/truth.h"
@@ -20,7 +20,7 @@ class RealiseTest : public ::testing::Test {
  protected:
   void SetUp() override {
     s_ = loadScenario(std::string(PEGASO_SOURCE_DIR) + "/scenarios/express_pallet.yaml");
-    w_ = std::make_unique<sim::World>(s_, 5);
+    w_ = std::make_unique<sim::World>(s_, s_.sim, s_.vision, 5);
     w_->settle();
     actor_ = std::make_unique<Actor>(s_, *w_, 11);
   }
@@ -59,7 +59,7 @@ class RealiseTest : public ::testing::Test {
     }
   }
 
-  Scenario s_;
+  ScenarioFile s_;
   std::unique_ptr<sim::World> w_;
   std::unique_ptr<Actor> actor_;
 };

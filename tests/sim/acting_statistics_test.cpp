@@ -7,7 +7,7 @@
 #include <map>
 
 #include "bench/acting.h"
-#include "bench/scenario_yaml.h"
+#include "bench/scenario/yaml.h"
 #include "sim/injector.h"
 
 namespace pegaso {
@@ -61,7 +61,7 @@ void tally(const Domain& d, const FailureModel& m, State s, const Event& history
 }
 
 TEST(ActingStatistics, TwoHundredExecutionsMatchTheModel) {
-  const Scenario s =
+  const ScenarioFile s =
       loadScenario(std::string(PEGASO_SOURCE_DIR) + "/scenarios/express_pallet.yaml");
   const Domain d = Domain::fromScenario(s);
   const FailureModel model = FailureModel::fromSpec(d, s.injected());
@@ -71,7 +71,7 @@ TEST(ActingStatistics, TwoHundredExecutionsMatchTheModel) {
   int unplanned = 0;
   for (int run = 0; run < kRuns; ++run) {
     const uint64_t seed = 1000 + run;
-    sim::World w(s, seed);
+    sim::World w(s, s.sim, s.vision, seed);
     w.settle();
     Actor actor(s, w, seed);
     for (const Action& a : plan) unplanned += !actor.execute(a).planned;

@@ -13,7 +13,7 @@ namespace {
 
 // Grasping the lowest payload puts the tip ~2 cm above the pallet.
 TEST(Arm, ReachesTheWholeRingToolDownFromThePalletUpToItsReachHeight) {
-  World w(testing::emptyScenario(), 1);
+  World w(testing::emptyScenario(), {}, {}, 1);
   int failures = 0, tried = 0;
   for (double r = kArmMinReach; r <= kArmMaxReach + 1e-9; r += 0.05)
     for (double a = -M_PI; a < M_PI - 1e-9; a += M_PI / 6)
@@ -59,7 +59,7 @@ std::pair<double, double> track(World& w, const std::array<double, kArmJoints>& 
 }
 
 TEST(Arm, ServosTrackAJointSpaceMoveClosely) {
-  World w(testing::singleScenario(), 1);
+  World w(testing::singleScenario(), {}, {}, 1);
   auto q = testing::toolDownIk(w.model(), {0.75, -0.2, 0.05}, kHomePose);
   ASSERT_TRUE(q);
   auto [during, settled] = track(w, *q, 1.5);
@@ -73,7 +73,7 @@ TEST(Arm, ServosTrackAJointSpaceMoveClosely) {
 }
 
 TEST(Arm, AStepInTheTargetSettlesWithoutRinging) {
-  World w(testing::singleScenario(), 1);
+  World w(testing::singleScenario(), {}, {}, 1);
   auto target = kHomePose;
   for (double& v : target) v += 0.1;
   w.setArmTarget(target);

@@ -14,7 +14,7 @@ namespace {
 
 class Model : public ::testing::Test {
  protected:
-  Scenario s = testing::mixedScenario();
+  ScenarioFile s = testing::mixedScenario();
   World w{s, 3};
   const mjModel* m = w.model();
   int id(int type, const std::string& name) { return mj_name2id(m, type, name.c_str()); }
@@ -109,13 +109,13 @@ TEST_F(Model, TwoFixedCamerasAndNoMultisampling) {
 }
 
 TEST(Mjcf, NamesFromTheScenarioAreEscaped) {
-  Scenario s = testing::singleScenario();
+  ScenarioFile s = testing::singleScenario();
   s.name = "a \"quoted\" <name> & more";
-  EXPECT_NO_THROW(loadModel(mjcfFiles(s, 1), kWorldFile));
+  EXPECT_NO_THROW(loadModel(mjcfFiles(s, {}, {}, 1), kWorldFile));
 }
 
 TEST(MujocoHooks, EngineErrorsThrowInsteadOfWaitingForEnter) {
-  World w(testing::singleScenario(), 1);
+  World w(testing::singleScenario(), {}, {}, 1);
   // The engine reports a stack overflow through mju_error.
   EXPECT_THROW(mj_stackAlloc(w.data(), INT_MAX / 2), MujocoError);
   w.step(10);  // and the world is still usable

@@ -25,7 +25,7 @@ bool looksLike(const uint8_t* px, const Rgb& c) {
 class Render : public ::testing::Test {
  protected:
   void SetUp() override { w.settle(); }
-  Scenario s = testing::mixedScenario();
+  ScenarioFile s = testing::mixedScenario();
   World w{s, 3};
   Renderer r{w.model()};
 };

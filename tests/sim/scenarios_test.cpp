@@ -6,7 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "bench/scenario_yaml.h"
+#include "bench/scenario/yaml.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
 #include "sim_fixtures.h"
@@ -27,8 +27,8 @@ class Shipped : public ::testing::TestWithParam<std::string> {};
 TEST(ShippedScenarios, ThereAreSome) { EXPECT_GE(shippedScenarios().size(), 3u); }
 
 TEST_P(Shipped, SettlesToItsInitialStateWithNoPayloadMovingTwoMillimetres) {
-  const Scenario s = loadScenario(GetParam());
-  World w(s, s.seed);
+  const ScenarioFile s = loadScenario(GetParam());
+  World w(s, s.sim, s.vision, s.seed);
   std::vector<Vec3> before;
   for (int x = 0; x < w.domain().numPayloads(); ++x) before.push_back(w.payloadExtent(x).centre);
   w.settle();
@@ -45,8 +45,8 @@ TEST_P(Shipped, SettlesToItsInitialStateWithNoPayloadMovingTwoMillimetres) {
 }
 
 TEST_P(Shipped, BothCamerasSeeEveryLandmark) {
-  const Scenario s = loadScenario(GetParam());
-  World w(s, s.seed);
+  const ScenarioFile s = loadScenario(GetParam());
+  World w(s, s.sim, s.vision, s.seed);
   Renderer r(w.model());
   for (const auto& cam : s.vision.cameras) {
     CameraModel c = r.cameraModel(w.data(), cam, s.vision.width, s.vision.height);
@@ -61,8 +61,8 @@ TEST_P(Shipped, BothCamerasSeeEveryLandmark) {
 }
 
 TEST_P(Shipped, ArmReachesAboveEveryLandmarkFromThePalletToAFullTower) {
-  const Scenario s = loadScenario(GetParam());
-  World w(s, s.seed);
+  const ScenarioFile s = loadScenario(GetParam());
+  World w(s, s.sim, s.vision, s.seed);
   // The lowest grasp (2 cm), and above a tower of four 5 cm payloads with a
   // fifth carried on it and the approach clearance.
   for (const auto& l : s.landmarks)

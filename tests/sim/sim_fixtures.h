@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "reasoning/scenario.h"
+#include "bench/scenario/scenario_file.h"
 #include "sim/arm_geometry.h"
 
 namespace pegaso::sim::testing {
@@ -30,8 +30,8 @@ inline PayloadSpec payload(std::string name, Shape shape, std::array<double, 3> 
 
 // Every shape: a tower of four on l1 (box, cylinder, box, cylinder), two on
 // l2 (cylinder, flat ellipsoid), a sphere and a box on ground, l3 free.
-inline Scenario mixedScenario() {
-  Scenario s;
+inline ScenarioFile mixedScenario() {
+  ScenarioFile s;
   s.name = "mixed";
   s.file = "mixed.yaml";
   s.seed = 3;
@@ -53,16 +53,16 @@ inline Scenario mixedScenario() {
 }
 
 // Landmarks only: nothing for the arm to touch but the pallet.
-inline Scenario emptyScenario() {
-  Scenario s;
+inline ScenarioFile emptyScenario() {
+  ScenarioFile s;
   s.name = "empty";
   s.landmarks = {{"l1", {0.45, 0.0}, {0.04, 0.04}}};
   return s;
 }
 
 // One box on l1, one landmark free.
-inline Scenario singleScenario() {
-  Scenario s;
+inline ScenarioFile singleScenario() {
+  ScenarioFile s;
   s.name = "one";
   s.file = "one.yaml";
   s.landmarks = {{"l1", {0.45, -0.10}, {0.04, 0.04}}, {"l2", {0.45, 0.10}, {0.04, 0.04}}};

@@ -29,19 +29,19 @@ void placePayload(World& w, int x, const Vec3& centre) {
 }
 
 TEST(TrueState, AfterSettlingEqualsTheInitialStateForEverySeed) {
-  const Scenario s = testing::mixedScenario();
+  const ScenarioFile s = testing::mixedScenario();
   for (uint64_t seed : {1, 2, 3}) {
-    World w(s, seed);
+    World w(s, s.sim, s.vision, seed);
     w.settle();
     EXPECT_EQ(w.trueState(), initialState(s)) << w.trueState().toString(w.domain());
   }
-  World one(testing::singleScenario(), 1);
+  World one(testing::singleScenario(), {}, {}, 1);
   one.settle();
   EXPECT_EQ(one.trueState(), initialState(testing::singleScenario()));
 }
 
 TEST(TrueState, FollowsAPayloadMovedOntoAFreeLandmark) {
-  World w(testing::mixedScenario(), 3);
+  World w(testing::mixedScenario(), {}, {}, 3);
   w.settle();
   // p4, the top of l1's tower, onto l3.
   placePayload(w, 3, {0.65, 0.0, 0.025});
@@ -53,7 +53,7 @@ TEST(TrueState, FollowsAPayloadMovedOntoAFreeLandmark) {
 }
 
 TEST(TrueState, APayloadOffTheSlotsOrOnAGroundPayloadIsOnGround) {
-  World w(testing::mixedScenario(), 3);
+  World w(testing::mixedScenario(), {}, {}, 3);
   w.settle();
   const Domain& d = w.domain();
   // p4 on the bare pallet, in a corner no ground payload is placed in.
@@ -67,7 +67,7 @@ TEST(TrueState, APayloadOffTheSlotsOrOnAGroundPayloadIsOnGround) {
 }
 
 TEST(TrueState, TwoPayloadsInOneSlotLeaveTheFartherOnGround) {
-  World w(testing::mixedScenario(), 3);
+  World w(testing::mixedScenario(), {}, {}, 3);
   w.settle();
   const Domain& d = w.domain();
   placePayload(w, 7, {0.65 - 0.035, 0.0, 0.02});  // box, 3.5 cm off l3's centre
@@ -78,7 +78,7 @@ TEST(TrueState, TwoPayloadsInOneSlotLeaveTheFartherOnGround) {
 }
 
 TEST(TrueState, AGraspedPayloadIsHeldAndItsSupportBecomesClear) {
-  World w(testing::mixedScenario(), 3);
+  World w(testing::mixedScenario(), {}, {}, 3);
   w.settle();
   w.engageGrasp(3);
   State s = w.trueState();
@@ -90,7 +90,7 @@ TEST(TrueState, AGraspedPayloadIsHeldAndItsSupportBecomesClear) {
 }
 
 TEST(TrueState, TheEndEffectorIsAtThePlaceWhosePreGraspPoseItReaches) {
-  World w(testing::mixedScenario(), 3);
+  World w(testing::mixedScenario(), {}, {}, 3);
   w.settle();
   const Domain& d = w.domain();
   // Tower tops, a ground payload, a free landmark, home.

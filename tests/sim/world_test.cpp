@@ -17,7 +17,7 @@ double distance(const Vec3& a, const Vec3& b) {
 }
 
 TEST(World, SettlesWithNoPayloadMovingMoreThanTwoMillimetres) {
-  World w(testing::mixedScenario(), 3);
+  World w(testing::mixedScenario(), {}, {}, 3);
   std::vector<Vec3> before;
   for (int x = 0; x < w.domain().numPayloads(); ++x) before.push_back(w.payloadExtent(x).centre);
   w.settle();
@@ -29,7 +29,7 @@ TEST(World, SettlesWithNoPayloadMovingMoreThanTwoMillimetres) {
 }
 
 TEST(World, ArmStartsAtHomeAndHoldsIt) {
-  World w(testing::mixedScenario(), 3);
+  World w(testing::mixedScenario(), {}, {}, 3);
   auto q = w.armQpos();
   for (int i = 0; i < kArmJoints; ++i) EXPECT_DOUBLE_EQ(q[i], kHomePose[i]);
   Vec3 home = w.eePosition();
@@ -44,7 +44,7 @@ TEST(World, ArmStartsAtHomeAndHoldsIt) {
 }
 
 TEST(World, TowersStandCentredOnTheirLandmarks) {
-  Scenario s = testing::mixedScenario();
+  ScenarioFile s = testing::mixedScenario();
   auto at = initialPositions(s, 3);
   // p1..p4 on l1, bottom first, each resting on the one below.
   double z = 0;
@@ -57,7 +57,7 @@ TEST(World, TowersStandCentredOnTheirLandmarks) {
 }
 
 TEST(World, GroundPayloadsLieOnFreeReachablePalletSurface) {
-  Scenario s = testing::mixedScenario();
+  ScenarioFile s = testing::mixedScenario();
   for (uint64_t seed : {1, 2, 3, 99}) {
     auto at = initialPositions(s, seed);
     for (int x : {6, 7}) {
@@ -80,22 +80,22 @@ TEST(World, GroundPayloadsLieOnFreeReachablePalletSurface) {
 }
 
 TEST(World, GroundPlacementFollowsTheSeed) {
-  Scenario s = testing::mixedScenario();
+  ScenarioFile s = testing::mixedScenario();
   EXPECT_EQ(initialPositions(s, 5), initialPositions(s, 5));
   EXPECT_NE(initialPositions(s, 5), initialPositions(s, 6));
 }
 
 TEST(World, NoRoomForGroundPayloadsIsBadInput) {
-  Scenario s = testing::singleScenario();
+  ScenarioFile s = testing::singleScenario();
   s.pallet = {{0.45, 0.0}, {0.10, 0.30}};  // just the slots
   s.payloads.push_back(testing::payload("p2", Shape::kBox, {0.03, 0.03, 0.03}, {0, 1, 0}));
   s.initial_ground = {"p2"};
-  EXPECT_THROW(World(s, 1), InputError);
+  EXPECT_THROW(World(s, s.sim, s.vision, 1), InputError);
 }
 
 TEST(World, SteppingIsDeterministicAndIndependentOfHowItIsSplit) {
-  World a(testing::mixedScenario(), 3), b(testing::mixedScenario(), 3),
-      c(testing::mixedScenario(), 3);
+  World a(testing::mixedScenario(), {}, {}, 3), b(testing::mixedScenario(), {}, {}, 3),
+      c(testing::mixedScenario(), {}, {}, 3);
   // The arm is sent somewhere halfway, so the servos and contacts work.
   std::array<double, kArmJoints> target{0.3, -0.4, 0.2, 0.5, -0.1, 0.3, 0.2};
   a.step(100);
@@ -120,7 +120,7 @@ TEST(World, SteppingIsDeterministicAndIndependentOfHowItIsSplit) {
 }
 
 TEST(World, EngagedGraspCarriesThePayloadWithoutAJump) {
-  World w(testing::singleScenario(), 1);
+  World w(testing::singleScenario(), {}, {}, 1);
   w.settle();
   Vec3 top = w.preGraspPosition(0);
   top[2] -= kApproachClearance;  // touching the payload's top face

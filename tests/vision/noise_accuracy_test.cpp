@@ -17,7 +17,7 @@ TEST(NoisyAccuracy, DepthNoiseOf2MmKeepsEveryPerceptTypeAt095) {
   testing::Scored all;
   std::mt19937_64 noise(2024);
   for (const auto& path : testing::shippedScenarios()) {
-    Scenario s = loadScenario(path);
+    ScenarioFile s = loadScenario(path);
     s.vision.noise = {0, 0.002};
     const testing::Scored mine = testing::scoreScenario(s, kStatesPerScenario, &noise);
     std::cout << path.filename().string() << ":\n" << mine.confusion.table();

@@ -88,7 +88,7 @@ TEST(Perceive, LookAlikesAreNamedAsTheBeliefHasThem) {
 }
 
 TEST(Perceive, AHeldPayloadAndALostToolArePerceived) {
-  Scenario s = loadScenario(PEGASO_SOURCE_DIR "/scenarios/express_pallet.yaml");
+  ScenarioFile s = loadScenario(PEGASO_SOURCE_DIR "/scenarios/express_pallet.yaml");
   Rig rig(s, 1);
   const Domain& d = rig.world.domain();
   for (const char* ee : {"p3", "lost"}) {
@@ -105,7 +105,7 @@ TEST(Perceive, AHeldPayloadAndALostToolArePerceived) {
 }
 
 TEST(Noise, TheSameSeedGivesTheSameImagesAndAnotherSeedOthers) {
-  Scenario s = loadScenario(PEGASO_SOURCE_DIR "/scenarios/single.yaml");
+  ScenarioFile s = loadScenario(PEGASO_SOURCE_DIR "/scenarios/single.yaml");
   s.vision.noise = {0.01, 0.001};
   Rig rig(s, 1);
   std::mt19937_64 a(42), b(42), c(43);

@@ -12,7 +12,7 @@
 
 #include "bench/arrange_scene.h"
 #include "bench/perceive_scene.h"
-#include "bench/scenario_yaml.h"
+#include "bench/scenario/yaml.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
 #include "vision/perceiver.h"
@@ -22,7 +22,7 @@ namespace pegaso::vision::testing {
 
 // A world of scenario `s` (ground payloads placed by `seed`), settled.
 struct Rig {
-  explicit Rig(Scenario scenario, uint64_t seed = 1)
+  explicit Rig(ScenarioFile scenario, uint64_t seed = 1)
       : s(std::move(scenario)),
         world(s, seed),
         renderer(world.model()),
@@ -35,7 +35,7 @@ struct Rig {
   }
   Perception perceive(const State* belief) { return perceiver.perceive(views(), belief); }
 
-  Scenario s;
+  ScenarioFile s;
   sim::World world;
   sim::Renderer renderer;
   Perceiver perceiver;
@@ -104,7 +104,7 @@ inline std::vector<std::filesystem::path> shippedScenarios() {
 
 // Every geon, payload colours of several names (white among them), and one
 // colour on two geometries of different heights stacked.
-inline Scenario geonScenario() {
+inline ScenarioFile geonScenario() {
   return loadScenarioText(R"(
 name: geons
 world:

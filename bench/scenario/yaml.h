@@ -1,0 +1,31 @@
+// Scenario files (spec/scenario.md): YAML in, a validated ScenarioFile out, and
+// the resolved Scenario back to YAML.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <utility>
+
+#include "bench/scenario/scenario_file.h"
+
+namespace pegaso {
+
+// Loads and validates; throws InputError("message", file, line) naming the offending line.
+ScenarioFile loadScenario(const std::filesystem::path& file);
+
+// Loads and validates `yaml` as if it were the content of `file` (which
+// names the errors and anchors the relative `tasks` path; it is not read).
+ScenarioFile loadScenarioText(const std::string& yaml, const std::filesystem::path& file);
+
+// The resolved scenario (every default filled in) as YAML that loads to the same Scenario.
+std::string dumpScenarioYaml(const ScenarioFile& s);
+
+// The one place where a scenario's task library is checked (spec/scenario.md,
+// "Validation"): it must exist and parse (golog.md). `line` is the line of
+// the scenario that names it, for the message when the file is missing.
+void validateTaskFile(const Scenario& s, int line);
+// goal.formula in the task language (golog.md); text_start is where its text
+// starts in the scenario file (line, column), for the message.
+void validateGoalFormula(const Scenario& s, std::pair<int, int> text_start);
+
+}  // namespace pegaso

@@ -1,0 +1,112 @@
+#include "controller/golog/task_choice.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+#include "controller/golog/eval.h"
+#include "controller/golog/parser.h"
+#include "reasoning/expected_probability.h"
+
+namespace pegaso {
+
+namespace {
+
+// spec/golog.md's goodTower, for a library that does not define it.
+constexpr const char* kGoodTower =
+    "pred goodTower(x) := (exists l in Land: on(x, l) & goalOn(x, l))\n"
+    "                   | (exists y in Payload: on(x, y) & goalOn(x, y) & goodTower(y)).\n";
+
+// The library that defines goodTower/1: lib, or the prelude kept in *holder.
+const golog::Library& goodTowerLibrary(const golog::Library& lib,
+                                       std::optional<golog::Library>* holder) {
+  int p = lib.findPred("goodTower");
+  if (p >= 0 && lib.preds()[p].params.size() == 1) return lib;
+  holder->emplace(golog::parseLibrary(kGoodTower, lib.domain(), "<goodTower>"));
+  return **holder;
+}
+
+int countGood(const golog::Library& lib, const golog::Goal& goal, const State& s) {
+  golog::Evaluator ev(lib.domain(), &lib, &goal);
+  ev.setState(s);
+  int pred = lib.findPred("goodTower");
+  int n = 0;
+  for (PlaceId x = 0; x < lib.domain().numPayloads(); ++x) n += ev.callPred(pred, &x);
+  return n;
+}
+
+// A ranking key: values within 1e-9 of each other fall on the same integer.
+long long key(double v) { return std::llround(v * 1e9); }
+
+}  // namespace
+
+const TaskInstance* TaskChoice::chosen() const {
+  for (const auto& i : instances)
+    if (i.safe) return &i;
+  return nullptr;
+}
+
+TaskChoiceSettings TaskChoiceSettings::fromSpec(const ControllerSpec& c) {
+  TaskChoiceSettings s;
+  s.limits = golog::Limits::fromSpec(c);
+  s.min_safety = c.min_safety;
+  return s;
+}
+
+const State& believedState(const Belief& b) {
+  if (b.worlds.empty()) throw std::invalid_argument("believedState: an empty belief");
+  auto best = b.worlds.begin();
+  for (auto it = b.worlds.begin(); it != b.worlds.end(); ++it)
+    if (it->second > best->second) best = it;
+  return best->first;
+}
+
+int wellPlaced(const golog::Library& lib, const golog::Goal& goal, const State& s) {
+  std::optional<golog::Library> prelude;
+  return countGood(goodTowerLibrary(lib, &prelude), goal, s);
+}
+
+TaskChoice chooseTask(const golog::Library& lib, const golog::Goal& goal, const FailureModel& model,
+                      const Belief& belief, const TaskChoiceSettings& settings,
+                      const golog::FindPath& find_path) {
+  const Domain& d = lib.domain();
+  const State& s = believedState(belief);
+  TaskChoice out;
+  if (goal.holds(s)) {
+    out.goal_reached = true;
+    return out;
+  }
+  // The progress of a leaf: its well-placed payloads.
+  std::optional<golog::Library> prelude;
+  const golog::Library& value_lib = goodTowerLibrary(lib, &prelude);
+  auto value = [&](const State& leaf) { return double(countGood(value_lib, goal, leaf)); };
+
+  std::vector<int> tasks = lib.tasks();
+  for (size_t t = 0; t < tasks.size(); ++t) {
+    golog::Traces traces = golog::doProc(lib, goal, tasks[t], {}, s, settings.limits, find_path);
+    out.bounded |= traces.bounded;
+    for (size_t i = 0; i < traces.traces.size(); ++i) {
+      TaskInstance inst;
+      inst.task = lib.procs()[tasks[t]].name;
+      inst.task_order = static_cast<int>(t);
+      inst.trace_order = static_cast<int>(i);
+      inst.trace = std::move(traces.traces[i].actions);
+      inst.ideal = std::move(traces.traces[i].final);
+      PlanEvaluation e =
+          evaluatePlan(d, model, belief, inst.trace, idealGoal(d, inst.ideal), value);
+      inst.progress = e.expected_value;
+      inst.ep = e.ep;
+      inst.safe = inst.ep >= settings.min_safety;
+      out.instances.push_back(std::move(inst));
+    }
+  }
+  // Instances come in task then trace order: a stable sort keeps it on ties.
+  std::stable_sort(out.instances.begin(), out.instances.end(), [](const auto& a, const auto& b) {
+    if (key(a.progress) != key(b.progress)) return key(a.progress) > key(b.progress);
+    return key(a.ep) > key(b.ep);
+  });
+  return out;
+}
+
+}  // namespace pegaso

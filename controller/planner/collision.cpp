@@ -1,0 +1,215 @@
+#include "controller/planner/collision.h"
+
+#include <algorithm>
+#include <functional>
+
+namespace pegaso::controller {
+
+namespace {
+
+bool visible(const mjModel* m, int g) { return m->geom_contype[g] || m->geom_conaffinity[g]; }
+
+Eigen::Matrix3d quatToMatrix(const double* q) {
+  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+}
+
+}  // namespace
+
+std::shared_ptr<fcl::CollisionGeometryd> fclShape(const mjModel* m, int g, double pad) {
+  const double* s = m->geom_size + 3 * g;
+  auto grow = [pad](double v) { return std::max(v + pad, 1e-4); };
+  switch (m->geom_type[g]) {
+    case mjGEOM_SPHERE:
+      return std::make_shared<fcl::Sphered>(grow(s[0]));
+    case mjGEOM_CAPSULE:
+      return std::make_shared<fcl::Capsuled>(grow(s[0]), 2 * s[1]);
+    case mjGEOM_CYLINDER:
+      return std::make_shared<fcl::Cylinderd>(grow(s[0]), 2 * grow(s[1]));
+    case mjGEOM_BOX:  // FCL takes full lengths
+      return std::make_shared<fcl::Boxd>(2 * grow(s[0]), 2 * grow(s[1]), 2 * grow(s[2]));
+    case mjGEOM_ELLIPSOID:
+      return std::make_shared<fcl::Ellipsoidd>(grow(s[0]), grow(s[1]), grow(s[2]));
+    case mjGEOM_PLANE:  // the half-space below the plane, z up in its frame
+      return std::make_shared<fcl::Halfspaced>(Eigen::Vector3d::UnitZ(), pad);
+    default:
+      return nullptr;
+  }
+}
+
+CollisionModel::CollisionModel(const ArmModel& arm, CollisionOptions options)
+    : model_(arm), o_(options), d_(mj_makeData(arm.model())) {
+  const mjModel* m = arm.model();
+  // Bodies moved by an arm joint, and bodies of payloads (under a free joint).
+  moving_body_.assign(m->nbody, false);
+  std::vector<bool> payload_body(m->nbody, false);
+  for (int b = 1; b < m->nbody; ++b) {
+    bool arm_joint = false, free_joint = false;
+    for (int k = 0; k < m->body_jntnum[b]; ++k) {
+      int t = m->jnt_type[m->body_jntadr[b] + k];
+      (t == mjJNT_FREE ? free_joint : arm_joint) = true;
+    }
+    int parent = m->body_parentid[b];
+    moving_body_[b] = arm_joint || moving_body_[parent];
+    payload_body[b] = free_joint || payload_body[parent];
+  }
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (!visible(m, g)) continue;
+    int b = m->geom_bodyid[g];
+    bool payload = payload_body[b];
+    auto shape = fclShape(m, g, payload ? -o_.payload_shrink : 0.0);
+    if (!shape) continue;
+    Geom geom{g, b, std::make_unique<fcl::CollisionObjectd>(shape)};
+    (payload ? payload_ : moving_body_[b] ? arm_ : static_).push_back(std::move(geom));
+  }
+  // Pairs checked: arm geoms on bodies neither equal nor parent and child,
+  // apart in every design pose; the same for the arm against static geoms
+  // (the base carries the first link).
+  auto linked = [m](int a, int b) {
+    return a == b || m->body_parentid[a] == b || m->body_parentid[b] == a;
+  };
+  std::vector<std::vector<bool>> self(arm_.size(), std::vector<bool>(arm_.size(), true));
+  std::vector<std::vector<bool>> fixed(arm_.size(), std::vector<bool>(static_.size(), true));
+  std::vector<Eigen::VectorXd> poses{arm.armOf(m->qpos0)};
+  for (const auto& q : o_.design_poses)
+    poses.push_back(Eigen::Map<const Eigen::VectorXd>(q.data(), q.size()));
+  for (const auto& q : poses) {
+    kinematics(q, m->qpos0);
+    for (auto& g : arm_) placeFromData(g);
+    for (auto& g : static_) placeFromData(g);
+    for (size_t i = 0; i < arm_.size(); ++i) {
+      for (size_t j = i + 1; j < arm_.size(); ++j)
+        if (linked(arm_[i].body, arm_[j].body) || hit(arm_[i], arm_[j])) self[i][j] = false;
+      for (size_t j = 0; j < static_.size(); ++j)
+        if (linked(arm_[i].body, static_[j].body) || hit(arm_[i], static_[j])) fixed[i][j] = false;
+    }
+  }
+  for (size_t i = 0; i < arm_.size(); ++i) {
+    for (size_t j = i + 1; j < arm_.size(); ++j)
+      if (self[i][j]) self_pairs_.emplace_back(static_cast<int>(i), static_cast<int>(j));
+    for (size_t j = 0; j < static_.size(); ++j)
+      if (fixed[i][j]) static_pairs_.emplace_back(static_cast<int>(i), static_cast<int>(j));
+  }
+}
+
+void CollisionModel::kinematics(const Eigen::VectorXd& q, const double* qpos) {
+  const mjModel* m = model_.model();
+  std::copy(qpos, qpos + m->nq, d_->qpos);
+  model_.writeArm(q, d_->qpos);
+  mj_kinematics(m, d_.get());
+}
+
+void CollisionModel::place(Geom& g, const Eigen::Vector3d& p, const Eigen::Matrix3d& R) {
+  g.object->setTransform(R, p);
+  g.object->computeAABB();
+}
+
+void CollisionModel::placeFromData(Geom& g) {
+  Eigen::Map<const Eigen::Vector3d> p(d_->geom_xpos + 3 * g.id);
+  Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(d_->geom_xmat + 9 * g.id);
+  place(g, p, R);
+}
+
+void CollisionModel::placePayload(Geom& g, const Pose& body) {
+  const mjModel* m = model_.model();
+  Eigen::Map<const Eigen::Vector3d> local(m->geom_pos + 3 * g.id);
+  place(g, body.p + body.R * local, body.R * quatToMatrix(m->geom_quat + 4 * g.id));
+}
+
+bool CollisionModel::hit(const Geom& a, const Geom& b) {
+  if (!a.object->getAABB().overlap(b.object->getAABB())) return false;
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  return fcl::collide(a.object.get(), b.object.get(), request, result) > 0;
+}
+
+bool CollisionModel::selfCollides(const Eigen::VectorXd& q) {
+  kinematics(q, model_.model()->qpos0);
+  for (auto& g : arm_) placeFromData(g);
+  for (auto& [i, j] : self_pairs_)
+    if (hit(arm_[i], arm_[j])) return true;
+  return false;
+}
+
+Pose CollisionModel::bodyPose(const Eigen::VectorXd& q, const double* qpos, int body) {
+  kinematics(q, qpos);
+  Pose p;
+  p.p = Eigen::Map<const Eigen::Vector3d>(d_->xpos + 3 * body);
+  p.R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d_->xmat + 9 * body);
+  return p;
+}
+
+bool CollisionModel::collides(const Eigen::VectorXd& q, const CollisionScene& scene) {
+  kinematics(q, scene.qpos);
+  for (auto& g : arm_) placeFromData(g);
+  // Payloads where their free joints put them; the held one under the tool.
+  Pose tool;
+  if (scene.held_body >= 0) {
+    int tb = model_.toolBody();
+    tool.p = Eigen::Map<const Eigen::Vector3d>(d_->xpos + 3 * tb);
+    tool.R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d_->xmat + 9 * tb);
+  }
+  for (auto& g : payload_) {
+    Pose body;
+    if (g.body == scene.held_body) {
+      body.p = tool.p + tool.R * scene.held_offset.p;
+      body.R = tool.R * scene.held_offset.R;
+    } else {
+      body.p = Eigen::Map<const Eigen::Vector3d>(d_->xpos + 3 * g.body);
+      body.R =
+          Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d_->xmat + 9 * g.body);
+    }
+    placePayload(g, body);
+  }
+  const int tool_body = model_.toolBody();
+  for (auto& [i, j] : static_pairs_)
+    if (hit(arm_[i], static_[j])) return true;
+  for (auto& a : arm_) {
+    for (auto& p : payload_) {
+      bool attached = p.body == scene.held_body && a.body == tool_body;
+      bool touching = p.body == scene.touch_body && a.body == tool_body;
+      if (!attached && !touching && hit(a, p)) return true;
+    }
+  }
+  for (auto& [i, j] : self_pairs_)
+    if (hit(arm_[i], arm_[j])) return true;
+  if (scene.held_body >= 0) {
+    for (auto& h : payload_) {
+      if (h.body != scene.held_body) continue;
+      for (auto& s : static_)
+        if (hit(h, s)) return true;
+      for (auto& p : payload_)
+        if (p.body != scene.held_body && hit(h, p)) return true;
+    }
+  }
+  return false;
+}
+
+std::vector<double> CollisionModel::jointReach(double held_radius) const {
+  const mjModel* m = model_.model();
+  // reach(b, p): the farthest any point of b's subtree can be from point p of b's frame.
+  std::function<double(int, const Eigen::Vector3d&)> reach = [&](int b, const Eigen::Vector3d& p) {
+    double r = b == model_.toolBody() ? p.norm() + held_radius : 0.0;
+    for (int g = 0; g < m->ngeom; ++g)
+      if (m->geom_bodyid[g] == b)
+        r = std::max(r, (Eigen::Map<const Eigen::Vector3d>(m->geom_pos + 3 * g) - p).norm() +
+                            m->geom_rbound[g]);
+    for (int c = b + 1; c < m->nbody; ++c)
+      if (m->body_parentid[c] == b)
+        r = std::max(r, (Eigen::Map<const Eigen::Vector3d>(m->body_pos + 3 * c) - p).norm() +
+                            reach(c, Eigen::Vector3d::Zero()));
+    return r;
+  };
+  std::vector<double> out;
+  for (int j = 0; j < model_.dof(); ++j) {
+    int jid = model_.joint(j);
+    if (m->jnt_type[jid] == mjJNT_SLIDE) {
+      out.push_back(1.0);
+      continue;
+    }
+    out.push_back(
+        reach(m->jnt_bodyid[jid], Eigen::Map<const Eigen::Vector3d>(m->jnt_pos + 3 * jid)));
+  }
+  return out;
+}
+
+}  // namespace pegaso::controller

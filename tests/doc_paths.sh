@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# Fails when a comment, README or doc names a repository path that does not
+# exist. A named path is a token that starts with a top-level folder (also
+# right after a quote, ${PROJECT_SOURCE_DIR} or $PWD and a slash, as code
+# builds paths), a path ending in README.md or CMakeLists.txt, or a bare
+# Markdown name (looked for beside its file, then at the root). `*` and
+# `<placeholder>` are globs. Names with no_such in them, and lines marked
+# `doc_paths: ignore` (a file name a test gives text it never reads), are
+# meant not to exist. The theory, the task language, the scenario format and
+# the design are docs/*.md: a spec/<name>.md path or an upper-case design
+# file at the root is reported wherever it appears.
+#
+# Usage: tests/doc_paths.sh [FILE...]   (default: every tracked text file)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+top='(?:reasoning|sim|vision|controller|bench|scenarios|tests|assets|docs|\.ci)'
+char='(?:[\w.*-]|<[\w .-]*>)'
+start='(?:(?<![\w./<>*$-])|(?<="/)|(?<=PROJECT_SOURCE_DIR}/)|(?<=\$PWD/))'
+pattern="$start(?:$top(?:/$char*)+|(?:$char|/)*\\b(?:README\\.md|CMakeLists\\.txt)|spec/$char+|$char+\\.md)"
+banned_design="DESIGN"'.md'
+
+if (($#)); then
+  files=("$@")
+else
+  mapfile -t files < <(git ls-files -- '*.h' '*.cpp' '*.md' '*.sh' '*.txt' '*.yaml' '*.golog' \
+    '*.in' .ci/run)
+fi
+
+# Whether the path (a glob; a trailing / asks for a folder) names something,
+# looked for from each folder given.
+exists() {
+  local path=$1 glob dir match
+  shift
+  glob=$(sed -E 's/<[^<>]*>/*/g' <<<"${path%/}")
+  for dir in "$@"; do
+    while IFS= read -r match; do
+      [[ $path != */ || -d $match ]] && return 0
+    done < <(compgen -G "$dir/$glob" || true)
+  done
+  return 1
+}
+
+checked=0 missing=0
+for file in "${files[@]}"; do
+  [ -f "$file" ] || continue
+  ignored=" $(grep -n 'doc_paths: ignore' "$file" | cut -d: -f1 | tr '\n' ' ' || true) "
+  while IFS=: read -r line path; do
+    while [[ $path == *. ]]; do path=${path%.}; done
+    [[ -z $path || $path == *no_such* || $ignored == *" $line "* ]] && continue
+    checked=$((checked + 1))
+    if [[ $path == spec/* || $path == "$banned_design" ]]; then
+      :  # never cited, even if such a file existed
+    elif [[ $path != */* && $path == *.md ]]; then
+      exists "$path" "$(dirname "$file")" . && continue
+    else
+      exists "$path" . && continue
+    fi
+    echo "$file:$line: names '$path', which does not exist"
+    missing=$((missing + 1))
+  done < <(grep -noP "$pattern" "$file" || true)
+done
+
+if ((missing)); then
+  echo "doc_paths: $missing of $checked named paths do not exist" >&2
+  exit 1
+fi
+echo "doc_paths: OK, $checked named paths in ${#files[@]} files exist"
