@@ -24,7 +24,7 @@ namespace pegaso::vision::testing {
 struct Rig {
   explicit Rig(ScenarioFile scenario, uint64_t seed = 1)
       : s(std::move(scenario)),
-        world(s, seed),
+        world(s, s.sim, s.vision, seed),
         renderer(world.model()),
         perceiver(visionScene(s, world)) {
     world.settle();
