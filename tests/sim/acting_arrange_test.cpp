@@ -51,7 +51,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(Arrange, SameSeedSamePoses) {
   const ScenarioFile s = expressPallet();
   const Towers t{{{"l1", {"p1", "p2"}}}, {"p3", "p4", "p5", "p6"}, "", "l0"};
-  sim::World a(s, s.sim, s.vision, 3), b(s, 3);
+  sim::World a(s, s.sim, s.vision, 3), b(s, s.sim, s.vision, 3);
   sim::placePayloads(a, t, 5);
   sim::placePayloads(b, t, 5);
   for (int i = 0; i < a.model()->nq; ++i) EXPECT_EQ(a.data()->qpos[i], b.data()->qpos[i]);

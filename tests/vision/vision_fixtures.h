@@ -57,7 +57,7 @@ struct Scored {
 // The scenario's initial scene and `draws` random valid rearrangements of
 // it (drawn from seeds 1001...), each perceived with the belief of its true
 // state; with `noise`, the scenario's vision.noise is added from that stream.
-inline Scored scoreScenario(const Scenario& s, int draws, std::mt19937_64* noise = nullptr) {
+inline Scored scoreScenario(const ScenarioFile& s, int draws, std::mt19937_64* noise = nullptr) {
   Rig rig(s, 1);
   const Domain& d = rig.world.domain();
   Scored out;
