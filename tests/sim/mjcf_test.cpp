@@ -15,7 +15,7 @@ namespace {
 class Model : public ::testing::Test {
  protected:
   ScenarioFile s = testing::mixedScenario();
-  World w{s, 3};
+  World w{s, s.sim, s.vision, 3};
   const mjModel* m = w.model();
   int id(int type, const std::string& name) { return mj_name2id(m, type, name.c_str()); }
 };

@@ -26,7 +26,7 @@ class Render : public ::testing::Test {
  protected:
   void SetUp() override { w.settle(); }
   ScenarioFile s = testing::mixedScenario();
-  World w{s, 3};
+  World w{s, s.sim, s.vision, 3};
   Renderer r{w.model()};
 };
 
