@@ -18,7 +18,7 @@ initial:
   l2: [p3, p4]
 goal:
   formula: "on(p1, l3) & on(p9, p1)"
-tasks: ../../scenarios/tasks/express_pallet.golog
+tasks: ../../../../scenarios/tasks/express_pallet.golog
 model:
   success: {goTo: 0.95, grasp: 0.90, moveTo: 0.90}
   exogenous:

@@ -17,7 +17,7 @@ initial:
   l1: [p1, p2]
   l2: [p3, p4]
 goal: {}
-tasks: ../../scenarios/tasks/express_pallet.golog
+tasks: ../../../../scenarios/tasks/express_pallet.golog
 model:
   success: {goTo: 0.95, grasp: 0.90, moveTo: 0.90}
   exogenous:

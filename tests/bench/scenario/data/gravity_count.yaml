@@ -18,7 +18,7 @@ initial:
   l2: [p3, p4]
 goal:
   towers: {l3: [p1, p3], l4: [p2, p4]}
-tasks: ../../scenarios/tasks/express_pallet.golog
+tasks: ../../../../scenarios/tasks/express_pallet.golog
 model:
   success: {goTo: 0.95, grasp: 0.90, moveTo: 0.90}
   exogenous:
