@@ -30,3 +30,6 @@ if(TARGET bench_test)
   target_compile_definitions(bench_test PRIVATE PEGASO_BIN="$<TARGET_FILE:pegaso>")
   add_dependencies(bench_test pegaso)
 endif()
+# Every comment, README and document names only repository paths that exist.
+add_test(NAME doc_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/doc_paths.sh)
+set_tests_properties(doc_paths PROPERTIES LABELS docs)

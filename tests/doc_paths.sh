@@ -7,18 +7,20 @@
 # `<placeholder>` are globs. Names with no_such in them, and lines marked
 # `doc_paths: ignore` (a file name a test gives text it never reads), are
 # meant not to exist. The theory, the task language, the scenario format and
-# the design are docs/*.md: a spec/<name>.md path or an upper-case design
-# file at the root is reported wherever it appears.
+# the design are docs/*.md: a path into a `spec` folder, or an upper-case
+# design file at the root, is reported wherever it appears.
 #
-# Usage: tests/doc_paths.sh [FILE...]   (default: every tracked text file)
+# Usage: tests/doc_paths.sh [FILE...]   (FILEs from the root; default: every
+# tracked text file)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 top='(?:reasoning|sim|vision|controller|bench|scenarios|tests|assets|docs|\.ci)'
 char='(?:[\w.*-]|<[\w .-]*>)'
+# shellcheck disable=SC2016  # the $ here are regular-expression text
 start='(?:(?<![\w./<>*$-])|(?<="/)|(?<=PROJECT_SOURCE_DIR}/)|(?<=\$PWD/))'
-pattern="$start(?:$top(?:/$char*)+|(?:$char|/)*\\b(?:README\\.md|CMakeLists\\.txt)|spec/$char+|$char+\\.md)"
-banned_design="DESIGN"'.md'
+banned_spec="spec"'/' banned_design="DESIGN"'.md'  # split, so that this file names neither
+pattern="$start(?:$top(?:/$char*)+|(?:$char|/)*\\b(?:README\\.md|CMakeLists\\.txt)|$banned_spec$char+|$char+\\.md)"
 
 if (($#)); then
   files=("$@")
@@ -49,7 +51,7 @@ for file in "${files[@]}"; do
     while [[ $path == *. ]]; do path=${path%.}; done
     [[ -z $path || $path == *no_such* || $ignored == *" $line "* ]] && continue
     checked=$((checked + 1))
-    if [[ $path == spec/* || $path == "$banned_design" ]]; then
+    if [[ $path == "$banned_spec"* || $path == "$banned_design" ]]; then
       :  # never cited, even if such a file existed
     elif [[ $path != */* && $path == *.md ]]; then
       exists "$path" "$(dirname "$file")" . && continue
