@@ -9,7 +9,7 @@ namespace pegaso::cli {
 
 using Runner = std::function<int()>;
 
-// Exit codes (DESIGN.md).
+// Exit codes (docs/design.md).
 constexpr int kOk = 0;
 constexpr int kRuntimeFailure = 1;
 constexpr int kBadInput = 2;

@@ -1,4 +1,4 @@
-// Control actions of the robot (domain.md, "Control actions"): their Poss,
+// Control actions of the robot (docs/theory.md, "Control actions"): their Poss,
 // their ideal effects, and the text form "goTo(p1); grasp(p1); moveTo(p1,l3)".
 #pragma once
 

@@ -1,4 +1,4 @@
-// An initial belief: the prior P(W) over initial worlds (domain.md,
+// An initial belief: the prior P(W) over initial worlds (docs/theory.md,
 // "Expected probability and safety").
 #pragma once
 

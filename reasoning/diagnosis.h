@@ -1,4 +1,4 @@
-// Diagnosis (domain.md, "Perception and diagnosis"): the preferred leaf of
+// Diagnosis (docs/theory.md, "Perception and diagnosis"): the preferred leaf of
 // the event tree that explains the percepts, by a Viterbi pass over the
 // distinct states of each depth (the preference as a lexicographic additive
 // cost, back-pointers to recover the history), never leaf by leaf.

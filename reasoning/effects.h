@@ -1,4 +1,4 @@
-// The successor-state effects of control and exogenous actions (domain.md),
+// The successor-state effects of control and exogenous actions (docs/theory.md),
 // written once for any state-like type S with support(x), holding(), ee()
 // and setOn, setHolding, setEE: the State itself, or a packed view of it in
 // the tables of the dynamic programs.

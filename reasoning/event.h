@@ -1,4 +1,4 @@
-// Events of the stochastic action theory (domain.md, "Stochastic actions and
+// Events of the stochastic action theory (docs/theory.md, "Stochastic actions and
 // the event tree"): exogenous actions, steps <v,a>, events, trans and sit,
 // in the paper's notation "<1,goTo(p1)>", "<0,grasp(p1)>", "fall(p1)",
 // "shift(p2,l3)", "slip".
@@ -13,7 +13,7 @@
 
 namespace pegaso {
 
-// Nature's actions, in the tie order of domain.md (kNone: no exogenous
+// Nature's actions, in the tie order of docs/theory.md (kNone: no exogenous
 // action; it never appears in an event, only in an Outcome).
 enum class ExogenousType : int8_t { kNone, kSlip, kFall, kShift };
 
@@ -28,7 +28,7 @@ struct Exogenous {
   bool operator==(const Exogenous&) const = default;
 };
 
-// The effect of an exogenous action, in place (domain.md, "Exogenous actions").
+// The effect of an exogenous action, in place (docs/theory.md, "Exogenous actions").
 void applyExogenous(const Domain& d, State& s, const Exogenous& e);
 
 // One step of an event: a control step <v,a> or an exogenous action.
@@ -80,7 +80,7 @@ Situation explainedSituation(const State& s0, const Event& e);
 // effect, failed actions have none. A success must be possible (not checked).
 State stateAfter(const Domain& d, const State& s0, const Event& e);
 
-// The deterministic tie order of domain.md on steps and events: compare step
+// The deterministic tie order of docs/theory.md on steps and events: compare step
 // by step; a control step before an exogenous one ("none" before any
 // exogenous action); success before failure; slip, fall, shift; arguments by
 // name. Events that agree on their common prefix: the shorter first.

@@ -1,4 +1,4 @@
-// Expected probability and safety (domain.md, "Expected probability and
+// Expected probability and safety (docs/theory.md, "Expected probability and
 // safety"): one forward dynamic program over the distinct states of the
 // event tree, never leaf by leaf.
 #pragma once

@@ -17,12 +17,12 @@ void checkProbability(double p, const std::string& what) {
     throw InputError("model: " + what + " = " + std::to_string(p) + " is not in [0, 1]");
 }
 
-// shift(x, l) needs x on a landmark or a payload (domain.md).
+// shift(x, l) needs x on a landmark or a payload (docs/theory.md).
 bool shiftable(const Domain& d, const State& s, PlaceId x) {
   return d.isLandmark(s.support(x)) || d.isPayload(s.support(x));
 }
 
-// The exogenous row possible after a genuine failure of a in s (domain.md).
+// The exogenous row possible after a genuine failure of a in s (docs/theory.md).
 bool rowPossible(const Domain& d, const State& s, const Action& a, const Exogenous& e) {
   switch (a.type) {
     case ActionType::kGoTo:

@@ -1,4 +1,4 @@
-// The failure model of domain.md: the success probability of each control
+// The failure model of docs/theory.md: the success probability of each control
 // action and nature's exogenous actions after a genuine failure. Executing
 // `a` in a state has a small set of outcomes (v, exogenous) with their
 // probabilities: the branches of the event tree below one node.
@@ -35,7 +35,7 @@ class FailureModel {
   double successProbability(const Domain& d, const State& s, const Action& a) const;
 
   // The outcomes of executing a in s with P > 0, in the tie order of
-  // domain.md (success, failure then none, slip, fall, shift by landmark
+  // docs/theory.md (success, failure then none, slip, fall, shift by landmark
   // name). Their probabilities sum to 1. Writes into *out (cleared first).
   void outcomes(const Domain& d, const State& s, const Action& a, std::vector<Outcome>* out) const;
   std::vector<Outcome> outcomes(const Domain& d, const State& s, const Action& a) const;
@@ -43,7 +43,7 @@ class FailureModel {
   int outcomes(const Domain& d, const State& s, const Action& a, Outcome* out) const;
   static int maxOutcomes(const Domain& d) { return 3 + d.numLandmarks(); }
 
-  // Rows of the exogenous table (domain.md), for reports.
+  // Rows of the exogenous table (docs/theory.md), for reports.
   double fallAfterGrasp() const { return fall_grasp_; }
   double shiftAfterGrasp() const { return shift_grasp_; }
   double fallAfterMoveTo() const { return fall_move_; }
@@ -64,7 +64,7 @@ void applyOutcome(const Domain& d, State& s, const Action& a, const Outcome& o);
 
 // Could(step, e) where the event e has reached state s. For an exogenous
 // step, `after` is the control step it follows: it must be a genuine failure
-// and the row must be possible (domain.md's table).
+// and the row must be possible (docs/theory.md's table).
 // A failure is always possible (forced when Poss does not hold).
 bool could(const Domain& d, const State& s, const Step& step, const Step* after = nullptr);
 

@@ -1,4 +1,4 @@
-// The percept vocabulary of domain.md ("Perception and diagnosis"):
+// The percept vocabulary of docs/theory.md ("Perception and diagnosis"):
 // Percept(isOn(x,y), pr), Percept(isHolding(x), pr), Percept(isEEAt(y), pr),
 // Percept(isClear(y), pr), pr in {0, 1} or unknown, with a confidence.
 #pragma once
@@ -48,7 +48,7 @@ Percept parsePercept(const Domain& d, std::string_view atom, PerceptValue value,
 
 // Whether the percept's atom is true in s (its value is not looked at).
 bool atomHolds(const Domain& d, const State& s, const Percept& p);
-// Whether every known percept agrees with s: the 0/1 likelihood of domain.md.
+// Whether every known percept agrees with s: the 0/1 likelihood of docs/theory.md.
 bool consistent(const Domain& d, const State& s, const Percepts& ps);
 // The known percepts compiled into bit masks, to test many states fast;
 // matches(s) == consistent(d, s, percepts).

@@ -61,7 +61,7 @@ struct SuccessSpec {
   bool operator==(const SuccessSpec&) const = default;
 };
 
-// The `model` block of domain.md: what the controller believes, or (as
+// The `model` block of docs/scenario-format.md: what the controller believes, or (as
 // `injection`) what the simulator injects.
 struct ModelSpec {
   SuccessSpec goTo{0.95, {}};

@@ -1,5 +1,5 @@
 // The state of the express-pallet world: On, Holding, EEAt, and what
-// derives from them (domain.md, "Fluents").
+// derives from them (docs/theory.md, "Fluents").
 #pragma once
 
 #include <cstddef>
@@ -11,7 +11,7 @@
 
 namespace pegaso {
 
-// The state as towers, by name: the exchange form of spec/scenario.md.
+// The state as towers, by name: the exchange form of docs/scenario-format.md ("States").
 struct Towers {
   std::vector<std::pair<std::string, std::vector<std::string>>> towers;  // landmark, bottom first
   std::vector<std::string> ground;

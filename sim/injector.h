@@ -4,7 +4,7 @@
 // Could, from its own seeded stream, and records the true history in event
 // notation. The probabilities are the reasoning library's own
 // (FailureModel::outcomes), so the injected distribution is exactly the one
-// domain.md defines.
+// docs/theory.md defines.
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// Physical realisation of nature's actions (domain.md, "The true history in
+// Physical realisation of nature's actions (docs/theory.md, "The true history in
 // the simulator"): fall(x) brings x to rest on the ground away from every
 // landmark and payload; shift(x, l) displaces x onto landmark l. Moving the
 // end effector away (to `lost`) is an arm motion the caller plans and tracks.

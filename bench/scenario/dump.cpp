@@ -1,5 +1,5 @@
 // The resolved scenario as YAML: every field written, in the layout of
-// spec/scenario.md, numbers in their shortest exact form.
+// docs/scenario-format.md, numbers in their shortest exact form.
 #include <yaml-cpp/yaml.h>
 
 #include <stdexcept>

@@ -1,4 +1,4 @@
-// States in the JSON form of spec/scenario.md, with nlohmann::json.
+// States in the JSON form of docs/scenario-format.md ("States"), with nlohmann::json.
 #pragma once
 
 #include <nlohmann/json.hpp>

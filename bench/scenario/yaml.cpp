@@ -35,7 +35,7 @@ struct NamedColor {
   Rgb rgb;
 };
 
-// The colour names of spec/scenario.md.
+// The colour names of docs/scenario-format.md.
 constexpr NamedColor kColors[] = {
     {"red", {1, 0, 0}},  {"green", {0, 1, 0}},   {"blue", {0, 0, 1}},     {"yellow", {1, 1, 0}},
     {"cyan", {0, 1, 1}}, {"magenta", {1, 0, 1}}, {"orange", {1, 0.5, 0}}, {"white", {1, 1, 1}},

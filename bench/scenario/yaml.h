@@ -1,4 +1,4 @@
-// Scenario files (spec/scenario.md): YAML in, a validated ScenarioFile out, and
+// Scenario files (docs/scenario-format.md): YAML in, a validated ScenarioFile out, and
 // the resolved Scenario back to YAML.
 #pragma once
 
@@ -20,11 +20,11 @@ ScenarioFile loadScenarioText(const std::string& yaml, const std::filesystem::pa
 // The resolved scenario (every default filled in) as YAML that loads to the same Scenario.
 std::string dumpScenarioYaml(const ScenarioFile& s);
 
-// The one place where a scenario's task library is checked (spec/scenario.md,
-// "Validation"): it must exist and parse (golog.md). `line` is the line of
+// The one place where a scenario's task library is checked (docs/scenario-format.md,
+// "Validation"): it must exist and parse (docs/task-language.md). `line` is the line of
 // the scenario that names it, for the message when the file is missing.
 void validateTaskFile(const Scenario& s, int line);
-// goal.formula in the task language (golog.md); text_start is where its text
+// goal.formula in the task language (docs/task-language.md); text_start is where its text
 // starts in the scenario file (line, column), for the message.
 void validateGoalFormula(const Scenario& s, std::pair<int, int> text_start);
 

@@ -1,4 +1,4 @@
-// The abstract syntax of the task language (spec/golog.md): formulas,
+// The abstract syntax of the task language (docs/task-language.md, "Syntax"): formulas,
 // programs, and the library of `proc` and `pred` definitions of one file.
 #pragma once
 

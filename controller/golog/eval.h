@@ -1,4 +1,4 @@
-// Truth of formulas in one state of reasoning/ (spec/golog.md, domain.md).
+// Truth of formulas in one state of reasoning/ (docs/task-language.md).
 #pragma once
 
 #include <cstdint>

@@ -16,7 +16,7 @@
 namespace pegaso::golog {
 
 // A formula without free variables, over the fluents and built-ins of
-// spec/golog.md (no defined predicates, no goal() or goalOn), for one domain.
+// docs/task-language.md (no defined predicates, no goal() or goalOn), for one domain.
 class Sentence {
  public:
   bool holds(const State& s) const;

@@ -1,4 +1,4 @@
-// Golog's Do(δ, s) offline (spec/golog.md): every complete executable trace
+// Golog's Do(δ, s) offline (docs/task-language.md): every complete executable trace
 // of a procedure from a state, under PossG(a, s) = Poss(a, s) ∧ findPath(a, s).
 #pragma once
 

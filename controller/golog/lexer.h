@@ -1,4 +1,4 @@
-// The tokens of the task language (spec/golog.md), with their positions.
+// The tokens of the task language (docs/task-language.md, "Syntax"), with their positions.
 #pragma once
 
 #include <string>

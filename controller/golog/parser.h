@@ -1,4 +1,4 @@
-// Reading task libraries (spec/golog.md) from text: every error is reported
+// Reading task libraries (docs/task-language.md) from text: every error is reported
 // as InputError "file:line:column: message" before anything runs.
 #pragma once
 

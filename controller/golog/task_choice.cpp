@@ -13,7 +13,7 @@ namespace pegaso {
 
 namespace {
 
-// spec/golog.md's goodTower, for a library that does not define it.
+// docs/task-language.md's goodTower, for a library that does not define it.
 constexpr const char* kGoodTower =
     "pred goodTower(x) := (exists l in Land: on(x, l) & goalOn(x, l))\n"
     "                   | (exists y in Payload: on(x, y) & goalOn(x, y) & goodTower(y)).\n";

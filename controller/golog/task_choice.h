@@ -1,4 +1,4 @@
-// The monitor's chooseTask (spec/golog.md): `?(!goal()); pi t in Tasks: t()`,
+// The monitor's chooseTask (docs/task-language.md): `?(!goal()); pi t in Tasks: t()`,
 // where Tasks are the library's procedures without parameters, with every
 // executable instance ranked by expected progress, then by safety.
 #pragma once
@@ -52,7 +52,7 @@ TaskChoice chooseTask(const golog::Library& lib, const golog::Goal& goal, const 
                       const golog::FindPath& find_path = {});
 
 // The number of payloads x for which goodTower(x) holds in s: the library's
-// goodTower/1, or spec/golog.md's definition when the library has none.
+// goodTower/1, or docs/task-language.md's definition when the library has none.
 int wellPlaced(const golog::Library& lib, const golog::Goal& goal, const State& s);
 
 // The believed state of a belief: its most probable world, the first on ties.

@@ -1,5 +1,5 @@
 // The failure model: success per action and object, every exogenous row of
-// domain.md, the forced-failure rule, the probability axioms and Could.
+// docs/theory.md, the forced-failure rule, the probability axioms and Could.
 #include "reasoning/failure_model.h"
 
 #include <gtest/gtest.h>

@@ -18,7 +18,7 @@ inline PlaceId id(const Domain& d, const std::string& name) { return d.find(name
 // A state from towers, ground payloads, what is held and where the end effector is.
 inline State state(const Domain& d, const Towers& t) { return State::fromTowers(d, t); }
 
-// The model with domain.md's default numbers.
+// The model with docs/theory.md's default numbers.
 inline FailureModel defaults(const Domain& d) { return FailureModel::fromSpec(d, ModelSpec{}); }
 
 constexpr PerceptValue kYes = PerceptValue::kTrue;

@@ -64,7 +64,7 @@ inline bool sameProbability(double a, double b) {
   return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b));
 }
 
-// domain.md's preference, written from its text: `map` compares P first,
+// docs/theory.md's preference, written from its text: `map` compares P first,
 // then fewer exogenous, then fewer failed actions; `paper` compares the
 // counts first, then P. Remaining ties: the earlier world, then the event
 // whose first differing step comes first.

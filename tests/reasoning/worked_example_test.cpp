@@ -1,7 +1,7 @@
 // A worked example with the paper's numbers, computed by hand.
 //
 // World: payloads p1, p2; landmarks l1, l2, l3. Initially l1: [p1, p2]
-// (p2 on p1), the arm at l0 holding nothing. Model (domain.md's defaults):
+// (p2 on p1), the arm at l0 holding nothing. Model (docs/theory.md's defaults):
 //   success  goTo 0.95, grasp 0.90, moveTo 0.90;
 //   after a genuine failure of grasp(x):  fall(x) 0.6, shift(x, l) 0.1 split
 //     evenly over the clear landmarks (here l2 and l3: 0.05 each), none 0.3;

@@ -132,7 +132,7 @@ initial:
 goal:
   towers: {l5: [p5]}
 )",
-                          PEGASO_SOURCE_DIR "/scenarios/geons_test.yaml");
+                          PEGASO_SOURCE_DIR "/scenarios/geons_test.yaml");  // doc_paths: ignore
 }
 
 }  // namespace pegaso::vision::testing

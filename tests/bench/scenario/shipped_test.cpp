@@ -1,6 +1,6 @@
 // The shipped scenarios say what they promise: the paper's express pallet,
 // a single move, and a large world, each goal reachable with the paper's
-// tasks (golog.md: unstack, found, build) from the initial state.
+// tasks (docs/task-language.md: unstack, found, build) from the initial state.
 #include <gtest/gtest.h>
 
 #include <deque>

@@ -1,4 +1,4 @@
-// One test per validation rule of spec/scenario.md: each bad file under
+// One test per validation rule of docs/scenario-format.md: each bad file under
 // tests/bench/scenario/data/ is rejected with its file, the offending line and a message
 // that says what is wrong.
 #include <gmock/gmock.h>

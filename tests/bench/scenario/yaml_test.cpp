@@ -17,7 +17,8 @@ using ::testing::HasSubstr;
 
 // Inline scenarios load as if they sat in scenarios/, so the default task
 // library resolves to the shipped one.
-const std::string kInlineFile = std::string(PEGASO_SOURCE_DIR) + "/scenarios/inline.yaml";
+const std::string kInlineFile =
+    std::string(PEGASO_SOURCE_DIR) + "/scenarios/inline.yaml";  // doc_paths: ignore
 
 const char* kWorld = R"(
 world:

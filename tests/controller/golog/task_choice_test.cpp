@@ -1,5 +1,5 @@
 // chooseTask: every executable instance with its expected progress and EP,
-// ranked as spec/golog.md says, and refused below min_safety.
+// ranked as docs/task-language.md says, and refused below min_safety.
 #include "controller/golog/task_choice.h"
 
 #include <gtest/gtest.h>
@@ -19,7 +19,7 @@ class ChooseTask : public ::testing::Test {
   golog::Library lib = golog::loadLibrary(
       std::string(PEGASO_SOURCE_DIR) + "/scenarios/tasks/express_pallet.golog", d);
   golog::Goal goal = golog::Goal::fromTowers(d, {{"l3", {"p1", "p3"}}, {"l4", {"p2"}}});
-  FailureModel model = FailureModel::fromSpec(d, ModelSpec{});  // domain.md's defaults
+  FailureModel model = FailureModel::fromSpec(d, ModelSpec{});  // docs/theory.md's defaults
   State mixed = towers(d, {{{"l1", {"p1", "p2"}}, {"l2", {"p3"}}}, {"p4"}, "", "l0"});
 
   TaskChoice choose(const State& s, double min_safety = 0) {
@@ -108,7 +108,7 @@ TEST_F(ChooseTask, TracesComeFromTheMostProbableWorld) {
 TEST_F(ChooseTask, WellPlacedCountsGoodTowers) {
   EXPECT_EQ(wellPlaced(lib, goal, mixed), 0);
   EXPECT_EQ(wellPlaced(lib, goal, towers(d, {{{"l3", {"p1", "p3"}}}, {"p2", "p4"}, "", "l0"})), 2);
-  // A library without goodTower gets spec/golog.md's definition.
+  // A library without goodTower gets docs/task-language.md's definition.
   golog::Library bare = golog::parseLibrary("proc park() goTo(l0) end", d, "bare");
   EXPECT_EQ(wellPlaced(bare, goal, towers(d, {{{"l3", {"p1", "p3"}}}, {"p2", "p4"}, "", "l0"})), 2);
 }
