@@ -60,4 +60,15 @@ Diagnosis diagnose(const Domain& d, const FailureModel& m, const Belief& b, cons
                    const Percepts& percepts, Preference preference = Preference::kMap,
                    int k_alternatives = 0);
 
+// diagnose lumps (lumping.h) from the first layer of this many states or more (smaller
+// ones gain too little to pay for the walks).
+constexpr int kLumpFromStates = 1024;
+
+// diagnose, lumping from the first layer of at least lump_from states (0:
+// from the initial worlds on): for the tests, which need the lumped passes
+// on trees small enough to enumerate.
+Diagnosis diagnoseLumping(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
+                          const Percepts& percepts, Preference preference, int k_alternatives,
+                          int lump_from);
+
 }  // namespace pegaso

@@ -1,7 +1,7 @@
 // Events of the stochastic action theory (docs/theory.md, "Stochastic actions and
-// the event tree"): exogenous actions, steps <v,a>, events, trans and sit,
-// in the paper's notation "<1,goTo(p1)>", "<0,grasp(p1)>", "fall(p1)",
-// "shift(p2,l3)", "slip".
+// the event tree"): steps <v,a> and exogenous actions (effects.h), events,
+// trans and sit, in the paper's notation "<1,goTo(p1)>", "<0,grasp(p1)>",
+// "fall(p1)", "shift(p2,l3)", "slip".
 #pragma once
 
 #include <compare>
@@ -10,23 +10,9 @@
 #include <vector>
 
 #include "reasoning/action.h"
+#include "reasoning/effects.h"
 
 namespace pegaso {
-
-// Nature's actions, in the tie order of docs/theory.md (kNone: no exogenous
-// action; it never appears in an event, only in an Outcome).
-enum class ExogenousType : int8_t { kNone, kSlip, kFall, kShift };
-
-struct Exogenous {
-  ExogenousType type = ExogenousType::kNone;
-  PlaceId x = -1;  // fall, shift: the payload
-  PlaceId y = -1;  // shift: the landmark
-  static Exogenous none() { return {}; }
-  static Exogenous slip() { return {ExogenousType::kSlip, -1, -1}; }
-  static Exogenous fall(PlaceId x) { return {ExogenousType::kFall, x, -1}; }
-  static Exogenous shift(PlaceId x, PlaceId l) { return {ExogenousType::kShift, x, l}; }
-  bool operator==(const Exogenous&) const = default;
-};
 
 // The effect of an exogenous action, in place (docs/theory.md, "Exogenous actions").
 void applyExogenous(const Domain& d, State& s, const Exogenous& e);

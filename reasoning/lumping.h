@@ -18,7 +18,6 @@
 
 #include "reasoning/action.h"
 #include "reasoning/belief.h"
-#include "reasoning/diagnosis.h"
 #include "reasoning/percept.h"
 #include "reasoning/state_layer.h"
 
@@ -60,16 +59,5 @@ class DeadPayloads {
   std::vector<int> from_;
   std::vector<int> count_;  // per depth, how many payloads have from_ <= depth
 };
-
-// diagnose lumps from the first layer of this many states or more (smaller
-// ones gain too little to pay for the walks).
-constexpr int kLumpFromStates = 1024;
-
-// diagnose, lumping from the first layer of at least lump_from states (0:
-// from the initial worlds on): for the tests, which need the lumped passes
-// on trees small enough to enumerate.
-Diagnosis diagnoseLumping(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
-                          const Percepts& percepts, Preference preference, int k_alternatives,
-                          int lump_from);
 
 }  // namespace pegaso

@@ -7,7 +7,6 @@
 
 #include "reasoning/diagnosis.h"
 #include "reasoning/expected_probability.h"
-#include "reasoning/lumping.h"
 #include "tests/reasoning/fixtures.h"
 
 namespace pegaso {
