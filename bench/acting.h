@@ -1,6 +1,6 @@
 // Acting in the MuJoCo world: the local planner (controller/) plugged into
-// the world (sim/), with failure injection and the truth check. Motions pass
-// between the two as plain data (times and joint waypoints).
+// the world (sim/), with failure injection and the truth check. The planner
+// plans the executor's own motions (sim::ArmMotion).
 #pragma once
 
 #include <cstdint>
@@ -24,10 +24,6 @@ controller::PlannerOptions plannerOptionsFor(const sim::World& w);
 // What the planner needs of the world now: its qpos and the held payload
 // with its weld offset (the payload's body in the gripper's frame).
 controller::PlanningScene planningScene(const sim::World& w);
-
-// A planned motion as the world's executor takes it (`payload`: what an
-// engage holds).
-sim::ArmMotion toArmMotion(const controller::Motion& m, int payload);
 
 // One executed action: what was injected, what it cost, and the truth check.
 struct ActionReport {
@@ -77,7 +73,7 @@ class Actor {
  private:
   ActionReport run(const Action& a, const Outcome& o, const State& before);
   // Tracks motions, adding their steps to r.
-  void track(const std::vector<controller::Motion>& motions, int payload, ActionReport& r);
+  void track(const std::vector<sim::ArmMotion>& motions, ActionReport& r);
   // Moves the end effector to no place (a slip, or after its payload went).
   void goLost(const State& now, ActionReport& r);
 

@@ -41,9 +41,8 @@ ActionReport Actor::realise(const Action& a, const Outcome& o) {
   return run(a, o, world_.trueState());
 }
 
-void Actor::track(const std::vector<controller::Motion>& motions, int payload, ActionReport& r) {
-  for (const auto& m : motions)
-    r.physics_steps += sim::track(world_, toArmMotion(m, payload)).steps;
+void Actor::track(const std::vector<sim::ArmMotion>& motions, ActionReport& r) {
+  for (const auto& m : motions) r.physics_steps += sim::track(world_, m).steps;
 }
 
 void Actor::goLost(const State& now, ActionReport& r) {
@@ -54,7 +53,7 @@ void Actor::goLost(const State& now, ActionReport& r) {
     r.planned = false;
     return;
   }
-  track(path->motions, -1, r);
+  track(path->motions, r);
 }
 
 ActionReport Actor::run(const Action& a, const Outcome& o, const State& before) {
@@ -71,14 +70,14 @@ ActionReport Actor::run(const Action& a, const Outcome& o, const State& before) 
     if (!path) {
       r.planned = false;
     } else if (o.success) {
-      track(path->motions, a.x, r);
+      track(path->motions, r);
     } else {
       // A failed grasp goes down and up without engaging; goTo and moveTo
       // turn back somewhere along their way.
       const double fraction = a.type == ActionType::kGrasp ? 1.0 : 0.3 + 0.4 * sim::uniform01(rng_);
       track({controller::stopShortAndReturn(path->motions.front(), fraction,
                                             planner_.options().timing)},
-            -1, r);
+            r);
     }
   }
   // Nature's action.
@@ -95,7 +94,7 @@ ActionReport Actor::run(const Action& a, const Outcome& o, const State& before) 
   // The truth check.
   r.expected = stateAfter(domain_, initial_, history());
   r.physical = world_.trueState();
-  r.sim_seconds = r.physics_steps * world_.model()->opt.timestep;
+  r.sim_seconds = r.physics_steps * world_.timestep();
   r.wall_seconds = since(t0);
   if (r.mismatch()) {
     int index = 0;

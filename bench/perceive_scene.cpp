@@ -2,23 +2,13 @@
 
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
-#include <stdexcept>
 #include <string>
 
+#include "sim/model_query.h"
 #include "sim/truth.h"
 #include "vision/noise.h"
 
 namespace pegaso {
-namespace {
-
-Rgb materialColor(const mjModel* m, const char* name) {
-  int id = mj_name2id(m, mjOBJ_MATERIAL, name);
-  if (id < 0) throw std::logic_error(std::string("model has no material '") + name + "'");
-  const float* c = m->mat_rgba + 4 * id;
-  return {c[0], c[1], c[2]};
-}
-
-}  // namespace
 
 vision::View toView(const sim::Frame& f) {
   vision::View v;
@@ -41,10 +31,8 @@ vision::View toView(const sim::Frame& f) {
 vision::SceneSpec visionScene(const Scenario& s, const sim::World& w) {
   const mjModel* m = w.model();
   vision::EffectorSpec e;
-  e.color = materialColor(m, "arm_ee");
-  int pad = mj_name2id(m, mjOBJ_GEOM, "pad");
-  if (pad < 0) throw std::logic_error("model has no geom 'pad'");
-  e.tip_radius = m->geom_size[3 * pad];
+  e.color = sim::materialRgb(m, "arm_ee");
+  e.tip_radius = sim::geomSize(m, "pad")[0];
   const sim::Places& places = w.index().places;
   e.home_tip = {places.home_ee[0], places.home_ee[1], places.home_ee[2]};
   e.home_radius = sim::kHomeRadius;
@@ -53,7 +41,7 @@ vision::SceneSpec visionScene(const Scenario& s, const sim::World& w) {
   e.at_above = sim::kAtAbove;
   std::vector<Rgb> background;
   for (const char* name : {"arm_link", "pallet", "slot", "floor"})
-    background.push_back(materialColor(m, name));
+    background.push_back(sim::materialRgb(m, name));
   vision::SceneSpec spec = vision::SceneSpec::fromScenario(s, e, std::move(background));
   spec.pallet_top = places.pallet_top;
   return spec;

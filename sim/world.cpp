@@ -112,6 +112,14 @@ int World::held() const {
   return State::kNone;
 }
 
+LocalPose World::graspOffset(int x) const {
+  return weldRelativePose(model_.get(), index_.grasp_eq.at(x));
+}
+
+std::vector<double> World::qpos() const {
+  return std::vector<double>(data_->qpos, data_->qpos + model_->nq);
+}
+
 Vec3 World::eePosition() const {
   const mjtNum* p = data_->site_xpos + 3 * index_.ee_site;
   return {p[0], p[1], p[2]};

@@ -10,6 +10,7 @@
 #include "reasoning/domain.h"
 #include "reasoning/scenario.h"
 #include "reasoning/state.h"
+#include "sim/model_query.h"
 #include "sim/mujoco_handles.h"
 #include "sim/settings.h"
 #include "sim/truth.h"
@@ -40,6 +41,9 @@ class World {
   // The generated world.xml (assets/arm.xml is included by name).
   const std::string& mjcf() const { return mjcf_; }
   uint64_t seed() const { return seed_; }
+  // The physics step (s) and the full qpos now (arm and payloads, model order).
+  double timestep() const { return model_->opt.timestep; }
+  std::vector<double> qpos() const;
 
   // n physics steps. Before each, the arm's joints get their gravity and
   // Coriolis forces (qfrc_bias, one step old) as qfrc_applied, as a
@@ -77,6 +81,9 @@ class World {
   void releaseGrasp();
   // The held payload, or State::kNone.
   int held() const;
+  // Payload x's body in the gripper body's frame, as its weld holds it
+  // (meaningful while x is held).
+  LocalPose graspOffset(int x) const;
 
   // Positions in the world frame (m): the tool tip, a payload's centre.
   Vec3 eePosition() const;

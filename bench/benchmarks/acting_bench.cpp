@@ -35,13 +35,11 @@ double cpuNow() {
 
 // CPU seconds of n raw mj_step calls from `start` (a copy of a world's data).
 double rawSteps(const mjModel* m, const mjData* start, int n) {
-  mjData* d = mj_makeData(m);
-  mj_copyData(d, m, start);
+  sim::DataPtr d = sim::makeData(m);
+  mj_copyData(d.get(), m, start);
   const double t0 = cpuNow();
-  for (int i = 0; i < n; ++i) mj_step(m, d);
-  const double s = cpuNow() - t0;
-  mj_deleteData(d);
-  return s;
+  for (int i = 0; i < n; ++i) mj_step(m, d.get());
+  return cpuNow() - t0;
 }
 
 // Action `range(0)` of the plan, from the state the earlier ones reach.
@@ -56,15 +54,14 @@ void BM_Action(benchmark::State& state) {
     w.settle();
     Actor actor(s, w, 1);
     for (size_t i = 0; i < index; ++i) actor.execute(plan[i]);
-    mjData* start = mj_makeData(w.model());
-    mj_copyData(start, w.model(), w.data());
+    sim::DataPtr start = sim::makeData(w.model());
+    mj_copyData(start.get(), w.model(), w.data());
     state.ResumeTiming();
     const double c0 = cpuNow();
     const ActionReport r = actor.execute(plan[index]);
     cpu += cpuNow() - c0;
     state.PauseTiming();
-    raw += rawSteps(w.model(), start, r.physics_steps);
-    mj_deleteData(start);
+    raw += rawSteps(w.model(), start.get(), r.physics_steps);
     wall += r.wall_seconds;
     planner += r.planner_seconds;
     sim += r.sim_seconds;

@@ -34,7 +34,7 @@ std::optional<ActionPath> Planner::check(const std::vector<MotionSpec>& motions,
   // The trajectory as it will be tracked: every waypoint and the straight
   // lines between them.
   for (const MotionSpec& m : motions) {
-    Motion motion = makeMotion(m.keys, o_.timing, m.after);
+    sim::ArmMotion motion = makeMotion(m.keys, o_.timing, m.after, m.payload);
     for (size_t k = 1; k < motion.q.size(); ++k) {
       Eigen::Map<const Eigen::VectorXd> a(motion.q[k - 1].data(), arm_.dof());
       Eigen::Map<const Eigen::VectorXd> b(motion.q[k].data(), arm_.dof());
@@ -83,7 +83,7 @@ std::optional<ActionPath> Planner::goToPath(PlaceId y, const PlanningScene& scen
     if (candidates.empty()) return none(why, NoPath::kNoIk);
   }
   for (auto& keys : candidates)
-    if (auto path = check({{keys, cs, GripperCommand::kKeep}}, iterations)) return path;
+    if (auto path = check({{keys, cs, sim::GripperAction::kKeep}}, iterations)) return path;
   return none(why, NoPath::kCollision);
 }
 
@@ -105,16 +105,16 @@ std::optional<ActionPath> Planner::graspPath(int x, const PlanningScene& scene, 
   Pose body = payloadPose(x, scene);
   Pose offset{tool.R.transpose() * (body.p - tool.p), tool.R.transpose() * body.R};
   const int b = payload_body_[x];
-  MotionSpec down{{q0, *contact}, {scene.qpos.data(), -1, {}, b}, GripperCommand::kEngage};
-  MotionSpec up{{*contact, *lifted}, {scene.qpos.data(), b, offset, -1}, GripperCommand::kKeep};
+  MotionSpec down{{q0, *contact}, {scene.qpos.data(), -1, {}, b}, sim::GripperAction::kEngage, x};
+  MotionSpec up{{*contact, *lifted}, {scene.qpos.data(), b, offset, -1}, sim::GripperAction::kKeep};
   if (auto path = check({down, up}, iterations)) return path;
   return none(why, NoPath::kCollision);
 }
 
 Pose Planner::heldInSite(const PlanningScene& scene) const {
-  const int s = arm_.site();
-  Eigen::Vector3d sp = Eigen::Map<const Eigen::Vector3d>(m_->site_pos + 3 * s);
-  const double* q = m_->site_quat + 4 * s;
+  const sim::LocalPose& site = arm_.toolSite().local;
+  Eigen::Vector3d sp = Eigen::Map<const Eigen::Vector3d>(site.pos.data());
+  const double* q = site.quat.data();
   Eigen::Matrix3d sR = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
   const Pose& o = scene.held_offset;
   return Pose{sR.transpose() * (o.p - sp), sR.transpose() * o.R};
@@ -144,7 +144,7 @@ std::optional<ActionPath> Planner::moveToPath(int x, PlaceId y, const PlanningSc
   int iterations = 0;
   // The world once x is released there, for the retreat.
   std::vector<double> placed = scene.qpos;
-  const int adr = m_->jnt_qposadr[m_->body_jntadr[payload_body_[x]]];
+  const int adr = payload_qpos_[x];
   Eigen::Quaterniond quat(payload_R);
   std::copy_n(centre.data(), 3, placed.begin() + adr);
   placed[adr + 3] = quat.w(), placed[adr + 4] = quat.x(), placed[adr + 5] = quat.y(),
@@ -171,8 +171,8 @@ std::optional<ActionPath> Planner::moveToPath(int x, PlaceId y, const PlanningSc
     if (extra == 0.0 && keys->size() > 3) candidates.push_back({q0, (*keys)[2], keys->back()});
     candidates.push_back(*keys);
     for (auto& k : candidates) {
-      MotionSpec put{k, carry, GripperCommand::kRelease};
-      MotionSpec away{{k.back(), *up}, after, GripperCommand::kKeep};
+      MotionSpec put{k, carry, sim::GripperAction::kRelease};
+      MotionSpec away{{k.back(), *up}, after, sim::GripperAction::kKeep};
       if (auto path = check({put, away}, iterations)) return path;
     }
   }

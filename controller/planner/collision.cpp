@@ -7,18 +7,16 @@ namespace pegaso::controller {
 
 namespace {
 
-bool visible(const mjModel* m, int g) { return m->geom_contype[g] || m->geom_conaffinity[g]; }
-
 Eigen::Matrix3d quatToMatrix(const double* q) {
   return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
 }
 
 }  // namespace
 
-std::shared_ptr<fcl::CollisionGeometryd> fclShape(const mjModel* m, int g, double pad) {
-  const double* s = m->geom_size + 3 * g;
+std::shared_ptr<fcl::CollisionGeometryd> fclShape(const sim::GeomInfo& g, double pad) {
+  const double* s = g.size.data();
   auto grow = [pad](double v) { return std::max(v + pad, 1e-4); };
-  switch (m->geom_type[g]) {
+  switch (g.type) {
     case mjGEOM_SPHERE:
       return std::make_shared<fcl::Sphered>(grow(s[0]));
     case mjGEOM_CAPSULE:
@@ -37,43 +35,43 @@ std::shared_ptr<fcl::CollisionGeometryd> fclShape(const mjModel* m, int g, doubl
 }
 
 CollisionModel::CollisionModel(const ArmModel& arm, CollisionOptions options)
-    : model_(arm), o_(options), d_(mj_makeData(arm.model())) {
-  const mjModel* m = arm.model();
+    : model_(arm),
+      o_(options),
+      d_(sim::makeData(arm.model())),
+      qpos0_(sim::referenceQpos(arm.model())),
+      bodies_(sim::bodies(arm.model())),
+      geoms_(sim::geoms(arm.model())) {
   // Bodies moved by an arm joint, and bodies of payloads (under a free joint).
-  moving_body_.assign(m->nbody, false);
-  std::vector<bool> payload_body(m->nbody, false);
-  for (int b = 1; b < m->nbody; ++b) {
-    bool arm_joint = false, free_joint = false;
-    for (int k = 0; k < m->body_jntnum[b]; ++k) {
-      int t = m->jnt_type[m->body_jntadr[b] + k];
-      (t == mjJNT_FREE ? free_joint : arm_joint) = true;
-    }
-    int parent = m->body_parentid[b];
-    moving_body_[b] = arm_joint || moving_body_[parent];
-    payload_body[b] = free_joint || payload_body[parent];
+  const size_t nbody = bodies_.size();
+  moving_body_.assign(nbody, false);
+  std::vector<bool> payload_body(nbody, false);
+  for (size_t b = 1; b < nbody; ++b) {
+    const int parent = bodies_[b].parent;
+    moving_body_[b] = bodies_[b].hinge_or_slide || moving_body_[parent];
+    payload_body[b] = bodies_[b].free || payload_body[parent];
   }
-  for (int g = 0; g < m->ngeom; ++g) {
-    if (!visible(m, g)) continue;
-    int b = m->geom_bodyid[g];
+  for (const sim::GeomInfo& g : geoms_) {
+    if (!g.collides) continue;
+    const int b = g.body;
     bool payload = payload_body[b];
-    auto shape = fclShape(m, g, payload ? -o_.payload_shrink : 0.0);
+    auto shape = fclShape(g, payload ? -o_.payload_shrink : 0.0);
     if (!shape) continue;
-    Geom geom{g, b, std::make_unique<fcl::CollisionObjectd>(shape)};
+    Geom geom{g.id, b, std::make_unique<fcl::CollisionObjectd>(shape)};
     (payload ? payload_ : moving_body_[b] ? arm_ : static_).push_back(std::move(geom));
   }
   // Pairs checked: arm geoms on bodies neither equal nor parent and child,
   // apart in every design pose; the same for the arm against static geoms
   // (the base carries the first link).
-  auto linked = [m](int a, int b) {
-    return a == b || m->body_parentid[a] == b || m->body_parentid[b] == a;
+  auto linked = [this](int a, int b) {
+    return a == b || bodies_[a].parent == b || bodies_[b].parent == a;
   };
   std::vector<std::vector<bool>> self(arm_.size(), std::vector<bool>(arm_.size(), true));
   std::vector<std::vector<bool>> fixed(arm_.size(), std::vector<bool>(static_.size(), true));
-  std::vector<Eigen::VectorXd> poses{arm.armOf(m->qpos0)};
+  std::vector<Eigen::VectorXd> poses{arm.armOf(qpos0_.data())};
   for (const auto& q : o_.design_poses)
     poses.push_back(Eigen::Map<const Eigen::VectorXd>(q.data(), q.size()));
   for (const auto& q : poses) {
-    kinematics(q, m->qpos0);
+    kinematics(q, qpos0_.data());
     for (auto& g : arm_) placeFromData(g);
     for (auto& g : static_) placeFromData(g);
     for (size_t i = 0; i < arm_.size(); ++i) {
@@ -92,10 +90,9 @@ CollisionModel::CollisionModel(const ArmModel& arm, CollisionOptions options)
 }
 
 void CollisionModel::kinematics(const Eigen::VectorXd& q, const double* qpos) {
-  const mjModel* m = model_.model();
-  std::copy(qpos, qpos + m->nq, d_->qpos);
+  std::copy(qpos, qpos + qpos0_.size(), d_->qpos);
   model_.writeArm(q, d_->qpos);
-  mj_kinematics(m, d_.get());
+  mj_kinematics(model_.model(), d_.get());
 }
 
 void CollisionModel::place(Geom& g, const Eigen::Vector3d& p, const Eigen::Matrix3d& R) {
@@ -110,9 +107,9 @@ void CollisionModel::placeFromData(Geom& g) {
 }
 
 void CollisionModel::placePayload(Geom& g, const Pose& body) {
-  const mjModel* m = model_.model();
-  Eigen::Map<const Eigen::Vector3d> local(m->geom_pos + 3 * g.id);
-  place(g, body.p + body.R * local, body.R * quatToMatrix(m->geom_quat + 4 * g.id));
+  const sim::LocalPose& local = geoms_[g.id].local;
+  Eigen::Map<const Eigen::Vector3d> p(local.pos.data());
+  place(g, body.p + body.R * p, body.R * quatToMatrix(local.quat.data()));
 }
 
 bool CollisionModel::hit(const Geom& a, const Geom& b) {
@@ -123,7 +120,7 @@ bool CollisionModel::hit(const Geom& a, const Geom& b) {
 }
 
 bool CollisionModel::selfCollides(const Eigen::VectorXd& q) {
-  kinematics(q, model_.model()->qpos0);
+  kinematics(q, qpos0_.data());
   for (auto& g : arm_) placeFromData(g);
   for (auto& [i, j] : self_pairs_)
     if (hit(arm_[i], arm_[j])) return true;
@@ -185,29 +182,28 @@ bool CollisionModel::collides(const Eigen::VectorXd& q, const CollisionScene& sc
 }
 
 std::vector<double> CollisionModel::jointReach(double held_radius) const {
-  const mjModel* m = model_.model();
+  const int nbody = static_cast<int>(bodies_.size());
   // reach(b, p): the farthest any point of b's subtree can be from point p of b's frame.
   std::function<double(int, const Eigen::Vector3d&)> reach = [&](int b, const Eigen::Vector3d& p) {
     double r = b == model_.toolBody() ? p.norm() + held_radius : 0.0;
-    for (int g = 0; g < m->ngeom; ++g)
-      if (m->geom_bodyid[g] == b)
-        r = std::max(r, (Eigen::Map<const Eigen::Vector3d>(m->geom_pos + 3 * g) - p).norm() +
-                            m->geom_rbound[g]);
-    for (int c = b + 1; c < m->nbody; ++c)
-      if (m->body_parentid[c] == b)
-        r = std::max(r, (Eigen::Map<const Eigen::Vector3d>(m->body_pos + 3 * c) - p).norm() +
+    for (const sim::GeomInfo& g : geoms_)
+      if (g.body == b)
+        r = std::max(r,
+                     (Eigen::Map<const Eigen::Vector3d>(g.local.pos.data()) - p).norm() + g.rbound);
+    for (int c = b + 1; c < nbody; ++c)
+      if (bodies_[c].parent == b)
+        r = std::max(r, (Eigen::Map<const Eigen::Vector3d>(bodies_[c].pos.data()) - p).norm() +
                             reach(c, Eigen::Vector3d::Zero()));
     return r;
   };
   std::vector<double> out;
   for (int j = 0; j < model_.dof(); ++j) {
-    int jid = model_.joint(j);
-    if (m->jnt_type[jid] == mjJNT_SLIDE) {
+    const sim::JointInfo& joint = model_.joint(j);
+    if (joint.slide) {
       out.push_back(1.0);
       continue;
     }
-    out.push_back(
-        reach(m->jnt_bodyid[jid], Eigen::Map<const Eigen::Vector3d>(m->jnt_pos + 3 * jid)));
+    out.push_back(reach(joint.body, Eigen::Map<const Eigen::Vector3d>(joint.pos.data())));
   }
   return out;
 }

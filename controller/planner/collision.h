@@ -67,7 +67,10 @@ class CollisionModel {
 
   const ArmModel& model_;
   CollisionOptions o_;
-  MjDataPtr d_;
+  sim::DataPtr d_;
+  std::vector<double> qpos0_;  // the model's reference configuration
+  std::vector<sim::BodyInfo> bodies_;
+  std::vector<sim::GeomInfo> geoms_;
   std::vector<Geom> arm_, static_, payload_;
   std::vector<bool> moving_body_;                  // per body: moved by an arm joint
   std::vector<std::pair<int, int>> self_pairs_;    // indices into arm_
@@ -76,6 +79,6 @@ class CollisionModel {
 
 // The FCL shape of a MuJoCo geom (nullptr for a type FCL cannot take), grown
 // by `pad` on every side (negative: shrunk).
-std::shared_ptr<fcl::CollisionGeometryd> fclShape(const mjModel* m, int geom, double pad);
+std::shared_ptr<fcl::CollisionGeometryd> fclShape(const sim::GeomInfo& geom, double pad);
 
 }  // namespace pegaso::controller

@@ -7,15 +7,13 @@
 
 namespace pegaso::controller {
 
-ArmModel::ArmModel(const mjModel* m, const std::string& ee_site) : m_(m) {
-  site_ = mj_name2id(m, mjOBJ_SITE, ee_site.c_str());
-  if (site_ < 0) throw std::invalid_argument("ArmModel: the model has no site '" + ee_site + "'");
-  for (int j = 0; j < m->njnt; ++j) {
-    if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE) continue;
-    joints_.push_back(j);
-    bool limited = m->jnt_limited[j];
-    lo_.push_back(limited ? m->jnt_range[2 * j] : -M_PI);
-    hi_.push_back(limited ? m->jnt_range[2 * j + 1] : M_PI);
+ArmModel::ArmModel(const mjModel* m, const std::string& ee_site)
+    : m_(m), joints_(sim::hingeAndSlideJoints(m)), site_(sim::site(m, ee_site)) {
+  if (site_.id < 0)
+    throw std::invalid_argument("ArmModel: the model has no site '" + ee_site + "'");
+  for (const sim::JointInfo& j : joints_) {
+    lo_.push_back(j.limited ? j.lo : -M_PI);
+    hi_.push_back(j.limited ? j.hi : M_PI);
   }
   if (joints_.empty()) throw std::invalid_argument("ArmModel: the model has no arm joint");
 }
@@ -40,7 +38,7 @@ Eigen::Vector3d rotationError(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b
 }
 
 Ik::Ik(const ArmModel& arm, IkOptions options)
-    : arm_(arm), o_(options), d_(mj_makeData(arm.model())) {}
+    : arm_(arm), o_(options), d_(sim::makeData(arm.model())) {}
 
 void Ik::kinematics(const Eigen::VectorXd& q) {
   arm_.writeArm(q, d_->qpos);

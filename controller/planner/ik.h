@@ -11,12 +11,10 @@
 #include <string>
 #include <vector>
 
-namespace pegaso::controller {
+#include "sim/model_query.h"
+#include "sim/mujoco_handles.h"
 
-struct MjDataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-using MjDataPtr = std::unique_ptr<mjData, MjDataDeleter>;
+namespace pegaso::controller {
 
 // A rigid pose in the world frame.
 struct Pose {
@@ -34,14 +32,15 @@ class ArmModel {
 
   const mjModel* model() const { return m_; }
   int dof() const { return static_cast<int>(joints_.size()); }
-  int joint(int j) const { return joints_[j]; }
-  int qposAdr(int j) const { return m_->jnt_qposadr[joints_[j]]; }
-  int dofAdr(int j) const { return m_->jnt_dofadr[joints_[j]]; }
+  const sim::JointInfo& joint(int j) const { return joints_[j]; }
+  int qposAdr(int j) const { return joints_[j].qpos; }
+  int dofAdr(int j) const { return joints_[j].dof; }
   double lower(int j) const { return lo_[j]; }
   double upper(int j) const { return hi_[j]; }
-  int site() const { return site_; }
-  // The body that carries the tool site (the gripper).
-  int toolBody() const { return m_->site_bodyid[site_]; }
+  int site() const { return site_.id; }
+  // The tool site, and the body that carries it (the gripper).
+  const sim::SiteInfo& toolSite() const { return site_; }
+  int toolBody() const { return site_.body; }
 
   // Clamps q into the joint limits.
   void clamp(Eigen::VectorXd& q) const;
@@ -51,9 +50,9 @@ class ArmModel {
 
  private:
   const mjModel* m_;
-  std::vector<int> joints_;
+  std::vector<sim::JointInfo> joints_;
   std::vector<double> lo_, hi_;
-  int site_ = -1;
+  sim::SiteInfo site_;
 };
 
 struct IkOptions {
@@ -92,7 +91,7 @@ class Ik {
 
   const ArmModel& arm_;
   IkOptions o_;
-  MjDataPtr d_;
+  sim::DataPtr d_;
   int iterations_ = 0;
 };
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/truth.h"
+
 namespace pegaso::controller {
 
 namespace {
@@ -55,17 +57,14 @@ Planner::Planner(const mjModel* m, const Scenario& scenario, PlannerOptions opti
       arm_(m),
       ik_(arm_, o_.ik),
       collision_(arm_, withHome(o_.collision, o_.places.home)) {
-  for (const auto& p : scenario_.payloads) {
-    int b = mj_name2id(m, mjOBJ_BODY, (o_.payload_body_prefix + p.name).c_str());
-    if (b < 0) throw std::invalid_argument("Planner: no body for payload '" + p.name + "'");
-    payload_body_.push_back(b);
-  }
+  payload_body_ = sim::indexModel(m, domain_).payload_body;
+  for (int b : payload_body_) payload_qpos_.push_back(sim::bodyQposAdr(m, b));
   double largest = 0;
   for (const auto& p : scenario_.payloads)
     largest = std::max(largest, std::hypot(p.size[0], p.size[1], p.size[2]));
   reach_plain_ = collision_.jointReach(0.0);
   // A held payload's points: within the tool length plus its own size.
-  const double tool = Eigen::Map<const Eigen::Vector3d>(m->site_pos + 3 * arm_.site()).norm();
+  const double tool = Eigen::Map<const Eigen::Vector3d>(arm_.toolSite().local.pos.data()).norm();
   reach_held_ = collision_.jointReach(tool + 2 * largest);
   if (static_cast<int>(o_.places.home.size()) != arm_.dof())
     throw std::invalid_argument("Planner: the home configuration needs one value per arm joint");
@@ -80,8 +79,7 @@ std::optional<Eigen::VectorXd> Planner::solveIk(const Pose& target, const Eigen:
 }
 
 Pose Planner::payloadPose(int x, const PlanningScene& scene) const {
-  const int adr = m_->jnt_qposadr[m_->body_jntadr[payload_body_[x]]];
-  const double* q = scene.qpos.data() + adr;
+  const double* q = scene.qpos.data() + payload_qpos_[x];
   Pose p;
   p.p = Eigen::Vector3d(q[0], q[1], q[2]);
   p.R = Eigen::Quaterniond(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();

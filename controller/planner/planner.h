@@ -52,13 +52,11 @@ struct PlannerOptions {
   // Collision checks along a segment are this far apart at most, measured
   // as the largest displacement of any point of the arm or held payload (m).
   double max_link_step = 0.005;
-  // Payload bodies are named this prefix followed by the payload's name.
-  std::string payload_body_prefix = "payload_";
 };
 
 // The motions of one action, with what the planning cost.
 struct ActionPath {
-  std::vector<Motion> motions;
+  std::vector<sim::ArmMotion> motions;
   // The key configurations of each motion (for stopping short).
   std::vector<std::vector<Eigen::VectorXd>> keys;
   int ik_iterations = 0;
@@ -121,11 +119,13 @@ class Planner {
                        const CollisionScene& scene, int* checks = nullptr, bool with_start = true);
 
  private:
-  // One motion to check: its keys, the world it moves in, the gripper after it.
+  // One motion to check: its keys, the world it moves in, the gripper after
+  // it (an engage holds `payload`).
   struct MotionSpec {
     std::vector<Eigen::VectorXd> keys;
     CollisionScene scene;
-    GripperCommand after = GripperCommand::kKeep;
+    sim::GripperAction after = sim::GripperAction::kKeep;
+    int payload = -1;
   };
   // The motions when every one is collision-free, else nullopt.
   std::optional<ActionPath> check(const std::vector<MotionSpec>& motions, int ik_iterations);
@@ -154,7 +154,7 @@ class Planner {
   ArmModel arm_;
   Ik ik_;
   CollisionModel collision_;
-  std::vector<int> payload_body_;
+  std::vector<int> payload_body_, payload_qpos_;  // Domain order
   std::vector<double> reach_plain_, reach_held_;
   Eigen::VectorXd home_;
   // The tool's yaw when the arm reaches along direction 0 (from the home pose).

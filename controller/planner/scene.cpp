@@ -10,9 +10,9 @@ namespace {
 
 double yawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
 
-void writeBody(const mjModel* m, int body, const Eigen::Vector3d& p, const Eigen::Matrix3d& R,
+// A free body's pose into qpos at its joint's address.
+void writeBody(int adr, const Eigen::Vector3d& p, const Eigen::Matrix3d& R,
                std::vector<double>& qpos) {
-  const int adr = m->jnt_qposadr[m->body_jntadr[body]];
   Eigen::Quaterniond q(R);
   qpos[adr] = p.x(), qpos[adr + 1] = p.y(), qpos[adr + 2] = p.z();
   qpos[adr + 3] = q.w(), qpos[adr + 4] = q.x(), qpos[adr + 5] = q.y(), qpos[adr + 6] = q.z();
@@ -22,7 +22,7 @@ void writeBody(const mjModel* m, int body, const Eigen::Vector3d& p, const Eigen
 
 PlanningScene Planner::nominalScene(const State& s, const PlanningScene* reference) {
   PlanningScene scene;
-  scene.qpos = reference ? reference->qpos : std::vector<double>(m_->qpos0, m_->qpos0 + m_->nq);
+  scene.qpos = reference ? reference->qpos : sim::referenceQpos(m_);
   // Towers stand upright, centred on their landmarks.
   for (int j = 0; j < domain_.numLandmarks(); ++j) {
     const LandmarkSpec& l = scenario_.landmarks[j];
@@ -33,7 +33,7 @@ PlanningScene Planner::nominalScene(const State& s, const PlanningScene* referen
         continue;
       }
       double h = scenario_.payloads[x].halfHeight();
-      writeBody(m_, payload_body_[x], {l.at[0], l.at[1], z + h}, Eigen::Matrix3d::Identity(),
+      writeBody(payload_qpos_[x], {l.at[0], l.at[1], z + h}, Eigen::Matrix3d::Identity(),
                 scene.qpos);
       z += 2 * h;
       below = x;
@@ -50,15 +50,14 @@ PlanningScene Planner::nominalScene(const State& s, const PlanningScene* referen
   arm_.writeArm(q, scene.qpos.data());
   if (s.holding() != State::kNone) {
     const int x = s.holding();
-    const int site = arm_.site();
-    Eigen::Vector3d sp = Eigen::Map<const Eigen::Vector3d>(m_->site_pos + 3 * site);
+    Eigen::Vector3d sp = Eigen::Map<const Eigen::Vector3d>(arm_.toolSite().local.pos.data());
     // The payload's top at the tool tip, upright.
     Pose offset{sp + Eigen::Vector3d(0, 0, scenario_.payloads[x].halfHeight()),
                 Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).matrix()};
     scene.held = x;
     scene.held_offset = offset;
     Pose tool = collision_.bodyPose(q, scene.qpos.data(), arm_.toolBody());
-    writeBody(m_, payload_body_[x], tool.p + tool.R * offset.p, tool.R * offset.R, scene.qpos);
+    writeBody(payload_qpos_[x], tool.p + tool.R * offset.p, tool.R * offset.R, scene.qpos);
   }
   return scene;
 }
@@ -98,10 +97,11 @@ std::optional<ActionPath> Planner::findLostPath(const State& s, const PlanningSc
     auto target = solveIk(toolDown(p, yawOf(t0.R)), q0);
     iterations += ik_.lastIterations();
     if (!target) continue;
-    if (auto path = check({{{q0, *target}, cs, GripperCommand::kKeep}}, iterations)) return path;
+    if (auto path = check({{{q0, *target}, cs, sim::GripperAction::kKeep}}, iterations))
+      return path;
     Pose up{Eigen::Vector3d(t0.p.x(), t0.p.y(), p.z()), toolDownRotation(yawOf(t0.R))};
     if (auto mid = solveIk(up, q0))
-      if (auto path = check({{{q0, *mid, *target}, cs, GripperCommand::kKeep}}, iterations))
+      if (auto path = check({{{q0, *mid, *target}, cs, sim::GripperAction::kKeep}}, iterations))
         return path;
   }
   return std::nullopt;

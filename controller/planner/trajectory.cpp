@@ -23,8 +23,8 @@ double segmentDuration(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const
       {o.min_duration, 1.875 * d / o.max_velocity, std::sqrt(5.774 * d / o.max_acceleration)});
 }
 
-Motion makeMotion(const std::vector<Eigen::VectorXd>& keys, const TimingOptions& o,
-                  GripperCommand after) {
+sim::ArmMotion makeMotion(const std::vector<Eigen::VectorXd>& keys, const TimingOptions& o,
+                          sim::GripperAction after, int payload) {
   // Keys that move, with each segment's duration.
   std::vector<Eigen::VectorXd> k{keys.front()};
   std::vector<double> T;
@@ -41,8 +41,9 @@ Motion makeMotion(const std::vector<Eigen::VectorXd>& keys, const TimingOptions&
     for (Eigen::Index j = 0; j < n; ++j)
       v[i][j] = in[j] * out[j] > 0 ? 0.5 * (in[j] + out[j]) : 0.0;
   }
-  Motion m;
+  sim::ArmMotion m;
   m.after = after;
+  m.payload = after == sim::GripperAction::kEngage ? payload : -1;
   m.t.push_back(0.0);
   m.q.push_back(toStd(k.front()));
   double t0 = 0;
@@ -64,7 +65,8 @@ Motion makeMotion(const std::vector<Eigen::VectorXd>& keys, const TimingOptions&
   return m;
 }
 
-Motion stopShortAndReturn(const Motion& m, double fraction, const TimingOptions& o) {
+sim::ArmMotion stopShortAndReturn(const sim::ArmMotion& m, double fraction,
+                                  const TimingOptions& o) {
   // Arc length at each waypoint.
   std::vector<double> arc{0.0};
   for (size_t i = 1; i < m.q.size(); ++i) {
@@ -87,7 +89,7 @@ Motion stopShortAndReturn(const Motion& m, double fraction, const TimingOptions&
   const double T = std::max({o.min_duration, 1.875 * stop / o.max_velocity,
                              std::sqrt(5.774 * stop / o.max_acceleration)});
   const int n = std::max(1, static_cast<int>(std::ceil(T / o.sample)));
-  Motion out;
+  sim::ArmMotion out;
   for (int i = 0; i <= 2 * n; ++i) {
     const double phase = i <= n ? minimumJerk(static_cast<double>(i) / n)
                                 : 1 - minimumJerk(static_cast<double>(i - n) / n);

@@ -1,25 +1,16 @@
 // Smooth joint-space trajectories through key configurations: quintic
 // segments, at rest at the first and last key, passing the keys between
-// without stopping where every joint keeps its direction.
+// without stopping where every joint keeps its direction. A motion is the
+// executor's sim::ArmMotion: waypoints of the arm joints (ArmModel order)
+// at increasing times from 0, dense (TimingOptions::sample).
 #pragma once
 
 #include <Eigen/Dense>
 #include <vector>
 
+#include "sim/executor.h"
+
 namespace pegaso::controller {
-
-// What the gripper does when a motion has ended.
-enum class GripperCommand { kKeep, kEngage, kRelease };
-
-// One motion of the arm, as plain data: waypoints of the arm joints (model
-// order of ArmModel) at increasing times from 0; between samples a tracker
-// interpolates linearly. The samples are dense (TimingOptions::sample).
-struct Motion {
-  std::vector<double> t;
-  std::vector<std::vector<double>> q;
-  GripperCommand after = GripperCommand::kKeep;
-  double duration() const { return t.empty() ? 0.0 : t.back(); }
-};
 
 struct TimingOptions {
   double max_velocity = 3.5;       // rad/s, every joint
@@ -38,13 +29,14 @@ double minimumJerk(double tau);
 // minimum-jerk move would (segmentDuration); at an inner key a joint moves
 // on at the mean of its two neighbouring segments' mean velocities when they
 // have one sign, else it stops there. Accelerations are zero at the keys.
-Motion makeMotion(const std::vector<Eigen::VectorXd>& keys, const TimingOptions& o,
-                  GripperCommand after = GripperCommand::kKeep);
+// Then the gripper does `after` (kEngage holds payload `payload`).
+sim::ArmMotion makeMotion(const std::vector<Eigen::VectorXd>& keys, const TimingOptions& o,
+                          sim::GripperAction after = sim::GripperAction::kKeep, int payload = -1);
 
 // A failed action that stops short and returns: along the very path of m
 // (its waypoints), out to `fraction` in (0, 1) of its length (the largest
 // joint's travel, summed over waypoints) and back to its start, each way
 // timed by a minimum-jerk profile. Nothing is held or released after it.
-Motion stopShortAndReturn(const Motion& m, double fraction, const TimingOptions& o);
+sim::ArmMotion stopShortAndReturn(const sim::ArmMotion& m, double fraction, const TimingOptions& o);
 
 }  // namespace pegaso::controller

@@ -1,14 +1,14 @@
-// The planner's kinematics on the world's MuJoCo model: IK, collision
-// checks, the reach bound that discretises paths, and trajectories.
+// The planner's kinematics on the world's MuJoCo model: collision checks,
+// the reach bound that discretises paths, and trajectories (IK: ik_test).
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "bench/acting.h"
-#include "bench/scenario/yaml.h"
 #include "controller/planner/collision.h"
 #include "controller/planner/ik.h"
 #include "controller/planner/trajectory.h"
+#include "tests/fixtures/world.h"
 
 namespace pegaso::controller {
 namespace {
@@ -16,9 +16,6 @@ namespace {
 class KinematicsTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    s_ = loadScenario(std::string(PEGASO_SOURCE_DIR) + "/scenarios/express_pallet.yaml");
-    w_ = std::make_unique<sim::World>(s_, s_.sim, s_.vision, 1);
-    w_->settle();
     arm_ = std::make_unique<ArmModel>(w_->model());
     home_ = Eigen::Map<const Eigen::VectorXd>(sim::kHomePose.data(), sim::kArmJoints);
   }
@@ -28,42 +25,11 @@ class KinematicsTest : public ::testing::Test {
       q[j] = std::uniform_real_distribution<double>(arm_->lower(j), arm_->upper(j))(rng);
     return q;
   }
-  ScenarioFile s_;
-  std::unique_ptr<sim::World> w_;
+  fixtures::ShippedWorld shipped_{"express_pallet.yaml", 1};
+  sim::World* w_ = &shipped_.world;
   std::unique_ptr<ArmModel> arm_;
   Eigen::VectorXd home_;
 };
-
-TEST_F(KinematicsTest, ArmModelFindsTheSevenJoints) {
-  EXPECT_EQ(arm_->dof(), 7);
-  for (int j = 0; j < 7; ++j) EXPECT_EQ(arm_->qposAdr(j), j);
-  EXPECT_EQ(arm_->toolBody(), mj_name2id(w_->model(), mjOBJ_BODY, "gripper"));
-}
-
-TEST_F(KinematicsTest, IkReachesPosesOfRandomConfigurations) {
-  Ik ik(*arm_);
-  std::mt19937_64 rng(3);
-  int solved = 0;
-  for (int i = 0; i < 40; ++i) {
-    const Pose target = ik.forward(random(rng));
-    auto q = ik.solve(target, home_);
-    if (!q) continue;
-    ++solved;
-    const Pose got = ik.forward(*q);
-    EXPECT_LT((got.p - target.p).norm(), 1e-3);
-    EXPECT_LT(rotationError(got.R, target.R).norm(), 1e-2);
-    for (int j = 0; j < 7; ++j) {
-      EXPECT_GE((*q)[j], arm_->lower(j));
-      EXPECT_LE((*q)[j], arm_->upper(j));
-    }
-  }
-  EXPECT_GE(solved, 36);  // restarts make nearly every reachable pose converge
-}
-
-TEST_F(KinematicsTest, IkReportsAnUnreachablePose) {
-  Ik ik(*arm_);
-  EXPECT_FALSE(ik.solve({Eigen::Vector3d(2.0, 0, 0.2), toolDownRotation(0)}, home_));
-}
 
 TEST_F(KinematicsTest, CollisionsWithPalletPayloadsAndNothing) {
   PlannerOptions o = plannerOptionsFor(*w_);
@@ -71,7 +37,7 @@ TEST_F(KinematicsTest, CollisionsWithPalletPayloadsAndNothing) {
   co.design_poses.push_back(o.places.home);
   CollisionModel cm(*arm_, co);
   Ik ik(*arm_);
-  const std::vector<double> qpos(w_->data()->qpos, w_->data()->qpos + w_->model()->nq);
+  const std::vector<double> qpos(w_->qpos());
   const CollisionScene scene{qpos.data(), -1, {}, -1};
   EXPECT_FALSE(cm.collides(home_, scene));
   const sim::PayloadExtent p3 = w_->payloadExtent(2);
@@ -117,7 +83,7 @@ TEST_F(KinematicsTest, ReachBoundsEveryPointsDisplacement) {
   const std::vector<double> reach = cm.jointReach(0.0);
   Ik ik(*arm_);
   std::mt19937_64 rng(5);
-  const std::vector<double> qpos(w_->data()->qpos, w_->data()->qpos + w_->model()->nq);
+  const std::vector<double> qpos(w_->qpos());
   for (int i = 0; i < 50; ++i) {
     Eigen::VectorXd a = random(rng), b = a;
     for (int j = 0; j < 7; ++j) b[j] += std::uniform_real_distribution<double>(-0.05, 0.05)(rng);
@@ -138,7 +104,7 @@ TEST(Trajectory, MotionThroughKeysIsSmoothAndWithinLimits) {
   std::vector<Eigen::VectorXd> keys(3, Eigen::VectorXd::Zero(7));
   keys[1] << 0.5, -0.3, 0.2, 0.8, 0, 0.4, 0;
   keys[2] << 1.0, -0.2, 0.2, 0.5, 0.1, 0.4, -0.3;
-  const Motion m = makeMotion(keys, o);
+  const sim::ArmMotion m = makeMotion(keys, o);
   ASSERT_EQ(m.t.size(), m.q.size());
   EXPECT_EQ(m.t.front(), 0.0);
   for (int j = 0; j < 7; ++j) {
@@ -163,8 +129,8 @@ TEST(Trajectory, StopShortAndReturnRetracesThePath) {
   TimingOptions o;
   std::vector<Eigen::VectorXd> keys(2, Eigen::VectorXd::Zero(7));
   keys[1] << 1.0, 0.5, 0, 0, 0, 0, 0;
-  const Motion m = makeMotion(keys, o);
-  const Motion back = stopShortAndReturn(m, 0.5, o);
+  const sim::ArmMotion m = makeMotion(keys, o);
+  const sim::ArmMotion back = stopShortAndReturn(m, 0.5, o);
   EXPECT_EQ(back.q.front(), m.q.front());
   for (int j = 0; j < 7; ++j) EXPECT_NEAR(back.q.back()[j], keys[0][j], 1e-12);
   double far = 0;

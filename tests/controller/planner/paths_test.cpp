@@ -6,7 +6,7 @@
 #include <random>
 
 #include "bench/acting.h"
-#include "bench/scenario/yaml.h"
+#include "tests/fixtures/world.h"
 
 namespace pegaso::controller {
 namespace {
@@ -14,9 +14,6 @@ namespace {
 class PathsTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    s_ = loadScenario(std::string(PEGASO_SOURCE_DIR) + "/scenarios/express_pallet.yaml");
-    w_ = std::make_unique<sim::World>(s_, s_.sim, s_.vision, 1);
-    w_->settle();
     planner_ = std::make_unique<Planner>(w_->model(), s_, plannerOptionsFor(*w_));
   }
   Action act(const char* text) const { return parseAction(w_->domain(), text); }
@@ -47,8 +44,9 @@ class PathsTest : public ::testing::Test {
     return false;
   }
 
-  ScenarioFile s_;
-  std::unique_ptr<sim::World> w_;
+  fixtures::ShippedWorld shipped_{"express_pallet.yaml", 1};
+  const ScenarioFile& s_ = shipped_.s;
+  sim::World* w_ = &shipped_.world;
   std::unique_ptr<Planner> planner_;
 };
 
@@ -75,7 +73,7 @@ TEST_F(PathsTest, GoToStartsHereEndsAtThePlaceAndIsFree) {
   auto path = planner_->findPath(act("goTo(p3)"), w_->trueState(), scene);
   ASSERT_TRUE(path);
   ASSERT_EQ(path->motions.size(), 1u);
-  const Motion& m = path->motions[0];
+  const sim::ArmMotion& m = path->motions[0];
   for (int j = 0; j < 7; ++j) EXPECT_NEAR(m.q.front()[j], sim::kHomePose[j], 1e-3);
   EXPECT_FALSE(pathCollides(*path, {{scene.qpos.data(), -1, {}, -1}}));
   EXPECT_GT(path->collision_checks, 10);
@@ -93,23 +91,25 @@ TEST_F(PathsTest, GraspAndMoveToAreFreeAndEndAtThePayload) {
   auto grasp = planner_->findPath(act("grasp(p3)"), s, scene);
   ASSERT_TRUE(grasp);
   ASSERT_EQ(grasp->motions.size(), 2u);
-  EXPECT_EQ(grasp->motions[0].after, GripperCommand::kEngage);
+  EXPECT_EQ(grasp->motions[0].after, sim::GripperAction::kEngage);
+  EXPECT_EQ(grasp->motions[0].payload, id("p3"));
+  EXPECT_EQ(grasp->motions[1].after, sim::GripperAction::kKeep);
   const int b3 = planner_->payloadBody(id("p3"));
   // Going down the gripper may touch p3; coming up it carries it.
   CollisionScene down{scene.qpos.data(), -1, {}, b3};
   EXPECT_FALSE(pathCollides(*grasp, {down, down}));
   // Physically: engage at the bottom, lift; the world then says held at p3.
-  for (const Motion& m : grasp->motions) sim::track(*w_, toArmMotion(m, id("p3")));
+  for (const sim::ArmMotion& m : grasp->motions) sim::track(*w_, m);
   s = progress(w_->domain(), s, act("grasp(p3)"));
   EXPECT_EQ(w_->trueState(), s);
   scene = planningScene(*w_);
   auto move = planner_->findPath(act("moveTo(p3,l3)"), s, scene);
   ASSERT_TRUE(move);
   ASSERT_EQ(move->motions.size(), 2u);
-  EXPECT_EQ(move->motions[0].after, GripperCommand::kRelease);
+  EXPECT_EQ(move->motions[0].after, sim::GripperAction::kRelease);
   CollisionScene carry{scene.qpos.data(), b3, scene.held_offset, -1};
   EXPECT_FALSE(pathCollides({{move->motions[0]}, {}, 0, 0}, {carry}));
-  for (const Motion& m : move->motions) sim::track(*w_, toArmMotion(m, -1));
+  for (const sim::ArmMotion& m : move->motions) sim::track(*w_, m);
   EXPECT_EQ(w_->trueState(), progress(w_->domain(), s, act("moveTo(p3,l3)")));
 }
 
