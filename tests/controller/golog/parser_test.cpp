@@ -7,8 +7,8 @@
 #include <filesystem>
 
 #include "controller/golog/goal.h"
-#include "tests/controller/golog/test_util.h"
 #include "reasoning/error.h"
+#include "tests/controller/golog/test_util.h"
 
 namespace pegaso::golog {
 namespace {
@@ -141,12 +141,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"arity_pred.golog", 5, 22, "'high' takes 2 arguments, not 1"},
         BadFile{"recursion_proc.golog", 6, 6, "procedure 'forever' recurses without a base"},
         BadFile{"recursion_pred.golog", 2, 6, "predicate 'above' recurses without a base"},
-        BadFile{"recursion_unguarded.golog", 4, 42,
-                "recursive call to 'settled' is not guarded"},
+        BadFile{"recursion_unguarded.golog", 4, 42, "recursive call to 'settled' is not guarded"},
         BadFile{"duplicate.golog", 6, 6, "procedure 'park' is defined twice (first at 2:6)"}),
     [](const auto& info) {
       std::string n = info.param.file;
-      return n.substr(6, n.size() - 12);  // golog_<kind>.golog -> <kind>
+      return n.substr(0, n.size() - 6);  // <kind>.golog -> <kind>
     });
 
 // An error in an inline text: the message, its line and column.
