@@ -46,6 +46,15 @@ std::string binary(const Formula& f, const char* op) {
   return cat({"(", toString(*f.a), " ", op, " ", toString(*f.b), ")"});
 }
 
+// A chain of `&` or `|`, grouped to the left: "((a & b) & c)".
+std::string chain(const Formula& f, const char* op) {
+  std::string s(f.ops.size() - 1, '(');
+  s.append(toString(*f.ops[0]));
+  for (size_t i = 1; i < f.ops.size(); ++i)
+    s.append(" ").append(op).append(" ").append(toString(*f.ops[i])).append(")");
+  return s;
+}
+
 }  // namespace
 
 const char* sortName(Sort s) {
@@ -117,9 +126,9 @@ std::string toString(const Formula& f) {
     case K::kNot:
       return cat({"!", toString(*f.a)});
     case K::kAnd:
-      return binary(f, "&");
+      return chain(f, "&");
     case K::kOr:
-      return binary(f, "|");
+      return chain(f, "|");
     case K::kImplies:
       return binary(f, "->");
     case K::kEq:
@@ -145,8 +154,14 @@ std::string toString(const Program& p) {
       return cat({actionTypeName(p.action), "(", terms(p.args), ")"});
     case K::kTest:
       return cat({"?(", toString(*p.cond), ")"});
-    case K::kSeq:
-      return cat({"(", toString(*p.kids[0]), "; ", toString(*p.kids[1]), ")"});
+    case K::kSeq: {
+      // Grouped to the right: "(a; (b; c))".
+      std::string s;
+      for (size_t i = 0; i + 1 < p.kids.size(); ++i)
+        s.append("(").append(toString(*p.kids[i])).append("; ");
+      s.append(toString(*p.kids.back()));
+      return s.append(p.kids.size() - 1, ')');
+    }
     case K::kChoice: {
       std::string s = "(";
       for (size_t i = 0; i < p.kids.size(); ++i)

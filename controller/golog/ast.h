@@ -81,20 +81,25 @@ struct Formula {
   };
   Kind kind = Kind::kTrue;
   Pos pos;
-  std::unique_ptr<Formula> a, b;  // operands; a quantifier's body is `a`
-  Fluent fluent = Fluent::kOn;    // kFluent
-  int pred = -1;                  // kPred: index in Library::preds()
-  std::string name;               // kFluent, kPred: as written
-  std::vector<Term> args;         // atoms; kEq/kNeq: the two sides
-  std::vector<Binder> binders;    // quantifiers
+  // kNot: a; kImplies: a -> b; a quantifier's body is `a`.
+  std::unique_ptr<Formula> a, b;
+  // kAnd, kOr: a chain `x & y & z` is one node of two or more operands, left
+  // to right, so that a long chain does not nest.
+  std::vector<std::unique_ptr<Formula>> ops;
+  Fluent fluent = Fluent::kOn;  // kFluent
+  int pred = -1;                // kPred: index in Library::preds()
+  std::string name;             // kFluent, kPred: as written
+  std::vector<Term> args;       // atoms; kEq/kNeq: the two sides
+  std::vector<Binder> binders;  // quantifiers
 };
 
 struct Program {
   enum class Kind { kNil, kAction, kTest, kSeq, kChoice, kPi, kIf, kWhile, kStar, kCall };
   Kind kind = Kind::kNil;
   Pos pos;
-  // kSeq: two (first; rest); kChoice: two or more; kPi, kWhile, kStar: the
-  // body; kIf: then and, optionally, else.
+  // kSeq: two or more steps, in order (a chain `a; b; c` is one node);
+  // kChoice: two or more; kPi, kWhile, kStar: the body; kIf: then and,
+  // optionally, else.
   std::vector<std::unique_ptr<Program>> kids;
   std::unique_ptr<Formula> cond;  // kTest, kIf, kWhile
   ActionType action = ActionType::kGoTo;
@@ -151,6 +156,8 @@ class Library {
 
 // Fully bracketed text of a formula or program, to show how it parsed:
 // "((a & b) | c)", "(goTo(x); (grasp(x) | nil))", "(pi x in Payload: ...)".
+// Chains print as binary operators: `&` and `|` to the left, "((a & b) & c)",
+// `;` to the right, "(a; (b; c))".
 std::string toString(const Formula& f);
 std::string toString(const Program& p);
 

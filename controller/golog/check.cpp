@@ -41,6 +41,7 @@ void predCalls(const Formula* f, std::vector<int>* out) {
   if (f->kind == Formula::Kind::kPred) out->push_back(f->pred);
   predCalls(f->a.get(), out);
   predCalls(f->b.get(), out);
+  for (auto& op : f->ops) predCalls(op.get(), out);
 }
 
 // What the paths of `p` meet first, given what each procedure meets (0: no base yet).
@@ -55,9 +56,14 @@ int firstMet(const Program& p, const std::vector<int>& met) {
     case K::kCall:
       return met[p.proc] ? met[p.proc] : kRecurses;
     case K::kSeq: {
-      int first = firstMet(*p.kids[0], met);
-      if (!(first & kEnds)) return first;
-      return (first & ~kEnds) | firstMet(*p.kids[1], met);
+      // A step that may end lets the paths go on to the next one.
+      int out = 0;
+      for (auto& k : p.kids) {
+        int first = firstMet(*k, met);
+        out |= first & ~kEnds;
+        if (!(first & kEnds)) return out;
+      }
+      return out | kEnds;
     }
     case K::kChoice:
     case K::kIf: {
@@ -99,8 +105,7 @@ void checkProcs(const Library& lib) {
 // The operands of a top-level connective, flattened: a | (b | c) -> a, b, c.
 void operands(const Formula* f, Formula::Kind kind, std::vector<const Formula*>* out) {
   if (f->kind == kind) {
-    operands(f->a.get(), kind, out);
-    operands(f->b.get(), kind, out);
+    for (auto& op : f->ops) operands(op.get(), kind, out);
   } else {
     out->push_back(f);
   }
@@ -125,12 +130,19 @@ class GuardCheck {
         walk(f->a.get(), !positive, guards);
         return;
       case K::kOr:
-        walk(f->a.get(), positive, guards);
-        walk(f->b.get(), positive, guards);
+        for (auto& op : f->ops) walk(op.get(), positive, guards);
         return;
-      case K::kAnd:
+      case K::kAnd: {
+        // Each conjunct is guarded by the on atoms of those before it.
+        std::set<int> before = guards;
+        for (auto& op : f->ops) {
+          walk(op.get(), positive, before);
+          before = withOnEnds(op.get(), std::move(before));
+        }
+        return;
+      }
       case K::kImplies:
-        walk(f->a.get(), f->kind == K::kAnd ? positive : !positive, guards);
+        walk(f->a.get(), !positive, guards);
         walk(f->b.get(), positive, withOnEnds(f->a.get(), guards));
         return;
       case K::kExists:

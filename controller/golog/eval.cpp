@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "controller/golog/goal.h"
+#include "controller/golog/error.h"
 
 namespace pegaso::golog {
 
@@ -11,7 +11,53 @@ void Evaluator::setState(const State& s) {
   memo_.clear();
 }
 
+// Runs one evaluation from a fresh budget. Whatever ends it early leaves
+// busy marks in the memo, so the memo goes too.
+template <class Run>
+bool Evaluator::evaluation(Pos at, Run run) {
+  steps_ = 0;
+  depth_ = 0;
+  try {
+    return run();
+  } catch (const Exceeded& e) {
+    memo_.clear();
+    fail(file_, at, e.why);
+  } catch (...) {
+    memo_.clear();
+    throw;
+  }
+}
+
 bool Evaluator::holds(const Formula& f, PlaceId* env) {
+  return evaluation(f.pos, [&] { return eval(f, env); });
+}
+
+bool Evaluator::callPred(int pred, const PlaceId* args) {
+  return evaluation(lib_->preds()[pred].pos, [&] { return call(pred, args); });
+}
+
+void Evaluator::spend() {
+  if (++steps_ > kEvalBudget)
+    throw Exceeded{"evaluation budget exceeded: the formula needs more than " +
+                   std::to_string(kEvalBudget) +
+                   " steps (subformulas and bindings of quantified variables)"};
+}
+
+void Evaluator::enter() {
+  if (++depth_ > kMaxEvalDepth)
+    throw Exceeded{"evaluation nested deeper than " + std::to_string(kMaxEvalDepth) +
+                   " (subformulas, quantified variables and predicate calls)"};
+}
+
+bool Evaluator::eval(const Formula& f, PlaceId* env) {
+  spend();
+  enter();
+  bool v = node(f, env);
+  --depth_;
+  return v;
+}
+
+bool Evaluator::node(const Formula& f, PlaceId* env) {
   using K = Formula::Kind;
   switch (f.kind) {
     case K::kTrue:
@@ -19,13 +65,17 @@ bool Evaluator::holds(const Formula& f, PlaceId* env) {
     case K::kFalse:
       return false;
     case K::kNot:
-      return !holds(*f.a, env);
+      return !eval(*f.a, env);
     case K::kAnd:
-      return holds(*f.a, env) && holds(*f.b, env);
+      for (auto& op : f.ops)
+        if (!eval(*op, env)) return false;
+      return true;
     case K::kOr:
-      return holds(*f.a, env) || holds(*f.b, env);
+      for (auto& op : f.ops)
+        if (eval(*op, env)) return true;
+      return false;
     case K::kImplies:
-      return !holds(*f.a, env) || holds(*f.b, env);
+      return !eval(*f.a, env) || eval(*f.b, env);
     case K::kEq:
       return valueOf(f.args[0], env) == valueOf(f.args[1], env);
     case K::kNeq:
@@ -44,7 +94,7 @@ bool Evaluator::holds(const Formula& f, PlaceId* env) {
         out = many.data();
       }
       for (size_t i = 0; i < f.args.size(); ++i) out[i] = valueOf(f.args[i], env);
-      return callPred(f.pred, out);
+      return call(f.pred, out);
     }
   }
   return false;
@@ -53,23 +103,26 @@ bool Evaluator::holds(const Formula& f, PlaceId* env) {
 // exists/forall over the binders from `binder` on, nested left to right.
 bool Evaluator::quantifier(const Formula& f, size_t binder, PlaceId* env) {
   bool exists = f.kind == Formula::Kind::kExists;
-  if (binder == f.binders.size()) return holds(*f.a, env);
+  if (binder == f.binders.size()) return eval(*f.a, env);
   const Binder& b = f.binders[binder];
   auto [first, last] = sortRange(domain_, b.sort);
   PlaceId saved = env[b.slot];
   bool result = !exists;
+  enter();
   for (PlaceId v = first; v < last; ++v) {
+    spend();
     env[b.slot] = v;
     if (quantifier(f, binder + 1, env) == exists) {
       result = exists;
       break;
     }
   }
+  --depth_;
   env[b.slot] = saved;
   return result;
 }
 
-bool Evaluator::callPred(int pred, const PlaceId* args) {
+bool Evaluator::call(int pred, const PlaceId* args) {
   const Pred& p = lib_->preds()[pred];
   std::string key(2 + p.params.size(), '\0');
   key[0] = static_cast<char>(pred & 0xff);
@@ -84,7 +137,7 @@ bool Evaluator::callPred(int pred, const PlaceId* args) {
   int64_t before = cycles_;
   std::vector<PlaceId> frame(p.frame_size, 0);
   std::copy(args, args + p.params.size(), frame.begin());
-  bool v = holds(*p.body, frame.data());
+  bool v = eval(*p.body, frame.data());
   if (cycles_ == before) {
     memo_[key] = v ? kTrue : kFalse;
   } else {

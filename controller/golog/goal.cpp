@@ -1,6 +1,5 @@
 #include "controller/golog/goal.h"
 
-#include "controller/golog/eval.h"
 #include "controller/golog/parser_impl.h"
 #include "reasoning/error.h"
 
@@ -12,11 +11,12 @@ Sentence parseFormula(std::string_view text, const Domain& d, const std::string&
   s.root_ = parser.parseSentence(&s.frame_size_);
   s.domain_ = std::make_shared<const Domain>(d);
   s.text_ = std::string(text);
+  s.file_ = file;
   return s;
 }
 
 bool Sentence::holds(const State& s) const {
-  Evaluator ev(*domain_, nullptr, nullptr);
+  Evaluator ev(*domain_, nullptr, nullptr, file_);
   ev.setState(s);
   std::vector<PlaceId> env(frame_size_, 0);
   return ev.holds(*root_, env.data());
@@ -29,8 +29,7 @@ std::vector<std::pair<PlaceId, PlaceId>> Sentence::onAtoms() const {
     const Formula* f = todo.back();
     todo.pop_back();
     if (f->kind == Formula::Kind::kAnd) {
-      todo.push_back(f->b.get());
-      todo.push_back(f->a.get());
+      for (size_t i = f->ops.size(); i-- > 0;) todo.push_back(f->ops[i].get());
     } else if (f->kind == Formula::Kind::kFluent && f->fluent == Fluent::kOn &&
                !f->args[0].is_var && !f->args[1].is_var) {
       out.emplace_back(f->args[0].value, f->args[1].value);
@@ -66,7 +65,9 @@ Goal Goal::fromSentence(const Domain& d, Sentence s) {
 Goal Goal::fromScenario(const Domain& d, const Scenario& s) {
   if (s.goal_formula.empty()) return fromTowers(d, s.goal_towers);
   try {
-    return fromSentence(d, parseFormula(s.goal_formula, d));
+    Goal g = fromSentence(d, parseFormula(s.goal_formula, d));
+    g.scenario_file_ = s.file;
+    return g;
   } catch (const InputError& e) {
     throw InputError("goal.formula: " + e.message(), s.file);
   }
@@ -80,7 +81,14 @@ void Goal::setAtoms(const Domain& d, std::vector<std::pair<PlaceId, PlaceId>> at
 }
 
 bool Goal::holds(const State& s) const {
-  if (formula_) return formula_->holds(s);
+  if (formula_) {
+    try {
+      return formula_->holds(s);
+    } catch (const InputError& e) {
+      if (scenario_file_.empty()) throw;
+      throw InputError("goal.formula: " + e.message(), scenario_file_);
+    }
+  }
   for (auto [x, y] : atoms_)
     if (!s.on(x, y)) return false;
   return true;

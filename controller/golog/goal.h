@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "controller/golog/ast.h"
+#include "controller/golog/eval.h"
 #include "reasoning/scenario.h"
 #include "reasoning/state.h"
 
@@ -19,6 +20,7 @@ namespace pegaso::golog {
 // docs/task-language.md (no defined predicates, no goal() or goalOn), for one domain.
 class Sentence {
  public:
+  // One evaluation (eval.h): InputError beyond the evaluation budget.
   bool holds(const State& s) const;
   const Formula& formula() const { return *root_; }
   const std::string& text() const { return text_; }
@@ -31,6 +33,7 @@ class Sentence {
   int frame_size_ = 0;
   std::shared_ptr<const Domain> domain_;
   std::string text_;
+  std::string file_;
 };
 
 // Parses a closed formula. `file` and `origin` place the text in its file so
@@ -43,7 +46,7 @@ Sentence parseFormula(std::string_view text, const Domain& d, const std::string&
 // goal() is the formula, or the conjunction; goalOn(x, y) holds for the On
 // atoms of the towers, or for the on(x, y) atoms of the formula's top-level
 // conjunction.
-class Goal {
+class Goal : public GoalFacts {
  public:
   Goal() = default;  // the empty conjunction: holds everywhere, no goalOn
   // Throws InputError when a tower names an unknown payload or landmark.
@@ -52,8 +55,10 @@ class Goal {
   // goal_formula when it is set, else goal_towers; errors name the scenario file.
   static Goal fromScenario(const Domain& d, const Scenario& s);
 
-  bool holds(const State& s) const;
-  bool goalOn(PlaceId x, PlaceId y) const {
+  // A formula beyond the evaluation budget is an InputError (eval.h), which
+  // names the scenario file for a goal from fromScenario.
+  bool holds(const State& s) const override;
+  bool goalOn(PlaceId x, PlaceId y) const override {
     return x >= 0 && y >= 0 && x < places_ && y < places_ && on_[x * places_ + y];
   }
   const std::vector<std::pair<PlaceId, PlaceId>>& onAtoms() const { return atoms_; }
@@ -63,6 +68,7 @@ class Goal {
  private:
   void setAtoms(const Domain& d, std::vector<std::pair<PlaceId, PlaceId>> atoms);
   std::optional<Sentence> formula_;
+  std::string scenario_file_;  // fromScenario's, for errors
   std::vector<std::pair<PlaceId, PlaceId>> atoms_;
   int places_ = 0;
   std::vector<char> on_;  // places_ x places_

@@ -25,6 +25,7 @@ std::string Bounds::describe() const {
   add(traces, "max_traces");
   add(calls, "max_calls");
   add(steps, "max_steps");
+  add(nesting, "max_nesting");
   return s;
 }
 
@@ -33,6 +34,7 @@ Bounds& Bounds::operator|=(const Bounds& o) {
   traces |= o.traces;
   calls |= o.calls;
   steps |= o.steps;
+  nesting |= o.nesting;
   return *this;
 }
 
@@ -62,23 +64,46 @@ class Search {
  private:
   // A program to run after the current one. `mark` >= 0 marks the end of a
   // loop iteration that began when the trace had `mark` actions.
+  // A continuation in a sequence runs its steps from `step` on.
   struct Cont {
     const Program* prog;
     PlaceId* env;
     const Cont* next;
     int mark;
+    size_t step = 0;
   };
 
   int depth() const { return static_cast<int>(trace_.size()); }
   Evaluator& eval() { return evals_[depth()]; }
 
-  void exec(const Program& p, PlaceId* env, const Cont* k) {
-    using K = Program::Kind;
-    if (stop_) return;
+  // Counts one program step; false when the search must stop.
+  bool tick() {
+    if (stop_) return false;
     if (++steps_ > limits_.max_steps) {
       out_.bounded.steps = stop_ = true;
-      return;
+      return false;
     }
+    return true;
+  }
+
+  // False, and the bound reported, when the path holds max_nesting steps.
+  bool roomToNest() {
+    if (nesting_ < limits_.max_nesting) return true;
+    out_.bounded.nesting = true;
+    return false;
+  }
+
+  // Runs p, then k; a path that would hold more than max_nesting steps
+  // at once is cut there.
+  void exec(const Program& p, PlaceId* env, const Cont* k) {
+    if (!tick() || !roomToNest()) return;
+    ++nesting_;
+    step(p, env, k);
+    --nesting_;
+  }
+
+  void step(const Program& p, PlaceId* env, const Cont* k) {
+    using K = Program::Kind;
     switch (p.kind) {
       case K::kNil:
         return resume(k);
@@ -87,10 +112,8 @@ class Search {
       case K::kTest:
         if (eval().holds(*p.cond, env)) resume(k);
         return;
-      case K::kSeq: {
-        Cont rest{p.kids[1].get(), env, k, -1};
-        return exec(*p.kids[0], env, &rest);
-      }
+      case K::kSeq:
+        return sequence(p, 0, env, k);
       case K::kChoice:
         for (auto& alt : p.kids) exec(*alt, env, k);
         return;
@@ -118,18 +141,32 @@ class Search {
   void resume(const Cont* k) {
     if (!k) return record();
     if (k->mark == depth()) return;  // an iteration without an action
+    if (k->step) return sequence(*k->prog, k->step, k->env, k->next);
     exec(*k->prog, k->env, k->next);
   }
 
+  // The steps of a sequence from the i-th on. Each rest of two or more steps
+  // counts as one program step (for max_steps), as a nested sequence would.
+  void sequence(const Program& seq, size_t i, PlaceId* env, const Cont* k) {
+    if (i + 1 == seq.kids.size()) return exec(*seq.kids[i], env, k);
+    if (i > 0 && !tick()) return;
+    Cont rest{&seq, env, k, -1, i + 1};
+    exec(*seq.kids[i], env, &rest);
+  }
+
+  // Each variable holds a level of nesting while it is bound.
   void bind(const Program& p, size_t i, PlaceId* env, const Cont* k) {
     if (i == p.binders.size()) return exec(*p.kids[0], env, k);
+    if (!roomToNest()) return;
     const Binder& b = p.binders[i];
     auto [first, last] = sortRange(lib_.domain(), b.sort);
     PlaceId saved = env[b.slot];
+    ++nesting_;
     for (PlaceId v = first; v < last && !stop_; ++v) {
       env[b.slot] = v;
       bind(p, i + 1, env, k);
     }
+    --nesting_;
     env[b.slot] = saved;
   }
 
@@ -200,6 +237,7 @@ class Search {
   std::set<Plan> seen_;
   Traces out_;
   int calls_ = 0;
+  int nesting_ = 0;  // steps open on the stack now
   int64_t steps_ = 0;
   bool stop_ = false;
 };
@@ -210,6 +248,8 @@ Traces doProc(const Library& lib, const Goal& goal, int proc, const std::vector<
               const State& s, const Limits& limits, const FindPath& find_path) {
   if (limits.max_depth < 0 || limits.max_traces < 0)
     throw std::invalid_argument("doProc: negative limits");
+  if (limits.max_nesting < 0 || limits.max_nesting > kMaxRunNesting)
+    throw std::invalid_argument("doProc: max_nesting outside 0.." + std::to_string(kMaxRunNesting));
   if (limits.max_depth > kMaxSearchDepth)
     throw InputError("max_depth " + std::to_string(limits.max_depth) + " is above " +
                      std::to_string(kMaxSearchDepth) + ", the deepest search the interpreter runs");

@@ -30,34 +30,38 @@ std::unique_ptr<Formula> Parser::parseSentence(int* frame_size) {
 
 // formula := or [ "->" formula ]   (lowest precedence, to the right)
 std::unique_ptr<Formula> Parser::parseFormula() {
+  Nest nest(this);
   auto lhs = parseOr();
   if (peek().kind != Tok::kArrow) return lhs;
   Pos pos = next().pos;
   return node(Formula::Kind::kImplies, pos, std::move(lhs), parseFormula());
 }
 
+// or := and { "|" and }; and := unary { "&" unary }.
 std::unique_ptr<Formula> Parser::parseOr() {
-  auto lhs = parseAnd();
-  while (peek().kind == Tok::kBar) {
-    Pos pos = next().pos;
-    lhs = node(Formula::Kind::kOr, pos, std::move(lhs), parseAnd());
-  }
-  return lhs;
+  return parseChain(Formula::Kind::kOr, Tok::kBar, &Parser::parseAnd);
 }
 
 std::unique_ptr<Formula> Parser::parseAnd() {
-  auto lhs = parseUnary();
-  while (peek().kind == Tok::kAmp) {
-    Pos pos = next().pos;
-    lhs = node(Formula::Kind::kAnd, pos, std::move(lhs), parseUnary());
-  }
-  return lhs;
+  return parseChain(Formula::Kind::kAnd, Tok::kAmp, &Parser::parseUnary);
+}
+
+// operand { op operand }: one node for the whole chain, at its first operator.
+std::unique_ptr<Formula> Parser::parseChain(Formula::Kind kind, Tok op,
+                                            std::unique_ptr<Formula> (Parser::*operand)()) {
+  auto first = (this->*operand)();
+  if (peek().kind != op) return first;
+  auto f = node(kind, peek().pos);
+  f->ops.push_back(std::move(first));
+  while (accept(op)) f->ops.push_back((this->*operand)());
+  return f;
 }
 
 // "!" unary | quantifier (its body runs as far right as it can) | primary
 std::unique_ptr<Formula> Parser::parseUnary() {
   const Token& t = peek();
   if (t.kind == Tok::kBang) {
+    Nest nest(this);
     next();
     return node(Formula::Kind::kNot, t.pos, parseUnary());
   }
@@ -69,6 +73,7 @@ std::unique_ptr<Formula> Parser::parseUnary() {
     expect(Tok::kColon, "':' after the variables of the quantifier");
     f->a = parseFormula();
     popScope(mark);
+    depth_ -= static_cast<int>(f->binders.size());
     return f;
   }
   return parsePrimary();
@@ -167,6 +172,7 @@ std::vector<Binder> Parser::parseBinders() {
   std::vector<Binder> out;
   do {
     const Token& name = expectName("a variable name");
+    enter(name.pos);
     expectKeyword("in");
     const Token& sort = expectName("a sort (Payload, Land or Place)");
     Binder b;

@@ -17,18 +17,14 @@ constexpr const char* kKeywords[] = {"proc", "pred",   "end",    "pi",    "in",
                                      "if",   "then",   "else",   "while", "do",
                                      "nil",  "exists", "forall", "true",  "false"};
 
-// Right-nested sequence of the steps: a; (b; c).
+// One step, or the sequence of two or more: a; b; c.
 std::unique_ptr<Program> sequence(std::vector<std::unique_ptr<Program>> steps) {
-  std::unique_ptr<Program> rest = std::move(steps.back());
-  for (size_t i = steps.size() - 1; i-- > 0;) {
-    auto seq = std::make_unique<Program>();
-    seq->kind = Program::Kind::kSeq;
-    seq->pos = steps[i]->pos;
-    seq->kids.push_back(std::move(steps[i]));
-    seq->kids.push_back(std::move(rest));
-    rest = std::move(seq);
-  }
-  return rest;
+  if (steps.size() == 1) return std::move(steps[0]);
+  auto seq = std::make_unique<Program>();
+  seq->kind = Program::Kind::kSeq;
+  seq->pos = steps[0]->pos;
+  seq->kids = std::move(steps);
+  return seq;
 }
 
 }  // namespace
@@ -90,6 +86,12 @@ void Parser::error(Pos pos, const std::string& message) const { fail(file_, pos,
 void Parser::expected(const char* what) const {
   error(peek().pos, std::string("expected ") + what + " but found " + describe(peek()));
 }
+
+void Parser::enter(Pos pos) {
+  if (++depth_ > kMaxNesting) error(pos, "nesting deeper than " + std::to_string(kMaxNesting));
+}
+
+Parser::Nest::Nest(Parser* p) : p_(p) { p_->enter(p_->peek().pos); }
 
 // ---- definitions ----
 
@@ -206,6 +208,7 @@ void Parser::parsePred() {
 // ---- programs ----
 
 std::unique_ptr<Program> Parser::parseProgram() {
+  Nest nest(this);
   std::vector<std::unique_ptr<Program>> steps;
   steps.push_back(parseStep());
   while (accept(Tok::kSemi)) steps.push_back(parseStep());
@@ -280,6 +283,7 @@ std::unique_ptr<Program> Parser::parsePi() {
   expect(Tok::kColon, "':' after the variables of pi");
   p->kids.push_back(parseProgram());
   popScope(mark);
+  depth_ -= static_cast<int>(p->binders.size());
   return p;
 }
 

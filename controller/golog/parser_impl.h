@@ -43,6 +43,20 @@ class Parser {
   [[noreturn]] void error(Pos pos, const std::string& message) const;
   [[noreturn]] void expected(const char* what) const;
 
+  // Opens one level of nesting (parser.h's kMaxNesting) at `pos`.
+  void enter(Pos pos);
+  // One level of nesting while a parse function runs.
+  class Nest {
+   public:
+    explicit Nest(Parser* p);
+    ~Nest() { --p_->depth_; }
+    Nest(const Nest&) = delete;
+    Nest& operator=(const Nest&) = delete;
+
+   private:
+    Parser* p_;
+  };
+
   // Definitions.
   void prescan();
   void parseProc();
@@ -61,12 +75,16 @@ class Parser {
   std::unique_ptr<Formula> parseFormula();
   std::unique_ptr<Formula> parseOr();
   std::unique_ptr<Formula> parseAnd();
+  std::unique_ptr<Formula> parseChain(Formula::Kind kind, Tok op,
+                                      std::unique_ptr<Formula> (Parser::*operand)());
   std::unique_ptr<Formula> parseUnary();
   std::unique_ptr<Formula> parsePrimary();
   std::unique_ptr<Formula> parseAtom();
   std::vector<Term> parseArgs();
   Term parseTerm();
-  std::vector<Binder> parseBinders();  // "x in Sort {, y in Sort}"; binds them
+  // "x in Sort {, y in Sort}": binds them, each a level of nesting that the
+  // caller closes after the body (depth_ -= size).
+  std::vector<Binder> parseBinders();
   void checkArity(const Token& name, int arity, size_t given) const;
 
   // Scopes: the variables visible here, innermost last.
@@ -83,6 +101,7 @@ class Parser {
   std::vector<Signature> proc_sigs_, pred_sigs_;
   std::vector<std::pair<std::string, int>> scope_;
   int next_slot_ = 0;
+  int depth_ = 0;  // the levels of nesting open now
 };
 
 // The candidate closest to `name` (edit distance at most 2), for "did you
