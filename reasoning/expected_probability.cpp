@@ -1,6 +1,7 @@
 #include "reasoning/expected_probability.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "reasoning/scratch.h"
 #include "reasoning/state_layer.h"
@@ -35,10 +36,12 @@ struct ForwardTables {
 //   more (every later action is a forced failure of probability 1, with no
 //   exogenous action): it is reported at once;
 // - a state for which viable(state, depth) fails is dropped with its subtree.
+// It stops, returning false, as soon as its tables hold more than
+// `budget_bytes`; the leaves reported until then are then a part only.
 template <class V, class F>
-void forward(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan, V&& viable,
-             F&& onLeaf) {
-  if (b.worlds.empty()) return;
+bool forward(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan, V&& viable,
+             F&& onLeaf, size_t budget_bytes = std::numeric_limits<size_t>::max()) {
+  if (b.worlds.empty()) return true;
   const size_t n = plan.size();
   // put_down[t][x]: some moveTo(x, y) among plan[t..].
   std::vector<std::vector<char>> put_down(n + 1, std::vector<char>(d.numPayloads(), 0));
@@ -72,13 +75,15 @@ void forward(const Domain& d, const FailureModel& m, const Belief& b, const Plan
       layer.load(i, &s);
       onLeaf(mass[i], s);
     }
-    return;
+    return true;
   }
   State leaf = layer.shape();
-  for (size_t t = 0; t + 1 < n; ++t) {
+  // The tables grow only when a new state is interned: checked then.
+  bool over = tables->capacityBytes() > budget_bytes;
+  for (size_t t = 0; t + 1 < n && !over; ++t) {
     next_mass.clear();
     auto keep = [&](const PackedState& s, int from, const Outcome& o) {
-      if (!viable(s, t + 1)) return false;
+      if (over || !viable(s, t + 1)) return false;
       if (!stuck(s, t + 1)) return true;
       const Mass& f = mass[from];
       leaf.unpack(s.bytes);
@@ -86,7 +91,10 @@ void forward(const Domain& d, const FailureModel& m, const Belief& b, const Plan
       return false;
     };
     expandLayer(d, m, layer, plan[t], &next, keep, [&](int from, int, const Outcome& o, int to) {
-      if (to == static_cast<int>(next_mass.size())) next_mass.emplace_back();
+      if (to == static_cast<int>(next_mass.size())) {
+        next_mass.emplace_back();
+        over = tables->capacityBytes() > budget_bytes;
+      }
       const Mass& f = mass[from];
       Mass& x = next_mass[to];
       x.p += f.p * o.p;
@@ -96,18 +104,20 @@ void forward(const Domain& d, const FailureModel& m, const Belief& b, const Plan
     std::swap(layer, next);
     std::swap(mass, next_mass);
   }
+  if (over) return false;
   forEachBranch(d, m, layer, plan.back(), [&](int from, int, const Outcome& o, const State& s) {
     const Mass& f = mass[from];
     onLeaf(Mass{f.p * o.p, f.count, f.best * o.p}, s);
   });
+  return true;
 }
 
 // Every state is carried on.
 template <class F>
-void forward(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
-             F&& onLeaf) {
-  forward(
-      d, m, b, plan, [](const auto&, size_t) { return true; }, onLeaf);
+bool forward(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan, F&& onLeaf,
+             size_t budget_bytes = std::numeric_limits<size_t>::max()) {
+  return forward(
+      d, m, b, plan, [](const auto&, size_t) { return true; }, onLeaf, budget_bytes);
 }
 
 }  // namespace
@@ -115,25 +125,45 @@ void forward(const Domain& d, const FailureModel& m, const Belief& b, const Plan
 PlanEvaluation evaluatePlan(const Domain& d, const FailureModel& m, const Belief& b,
                             const Plan& plan, const std::function<bool(const State&)>& goal,
                             const std::function<double(const State&)>& value) {
+  return *evaluatePlanWithin(d, m, b, plan, goal, value, std::numeric_limits<size_t>::max());
+}
+
+std::optional<PlanEvaluation> evaluatePlanWithin(const Domain& d, const FailureModel& m,
+                                                 const Belief& b, const Plan& plan,
+                                                 const std::function<bool(const State&)>& goal,
+                                                 const std::function<double(const State&)>& value,
+                                                 size_t budget_bytes) {
   PlanEvaluation e;
-  forward(d, m, b, plan, [&](const Mass& x, const State& s) {
-    if (goal && goal(s)) e.ep += x.p;
-    if (value) e.expected_value += x.p * value(s);
-    e.leaves += x.count;
-  });
+  const bool whole = forward(
+      d, m, b, plan,
+      [&](const Mass& x, const State& s) {
+        if (goal && goal(s)) e.ep += x.p;
+        if (value) e.expected_value += x.p * value(s);
+        e.leaves += x.count;
+      },
+      budget_bytes);
+  if (!whole) return std::nullopt;
   return e;
 }
 
 double literalGoalProbability(const Domain& d, const FailureModel& m, const Belief& b,
                               const Plan& plan, const Percepts& goal) {
+  return *literalGoalProbabilityWithin(d, m, b, plan, goal, std::numeric_limits<size_t>::max());
+}
+
+std::optional<double> literalGoalProbabilityWithin(const Domain& d, const FailureModel& m,
+                                                   const Belief& b, const Plan& plan,
+                                                   const Percepts& goal, size_t budget_bytes) {
   const PerceptMatcher literals(d, goal);
   const SettledFilter settled(d, plan, literals);
   double ep = 0;
-  forward(
+  const bool whole = forward(
       d, m, b, plan, [&](const auto& s, size_t depth) { return settled.viable(s, depth); },
       [&](const Mass& x, const State& s) {
         if (literals.matches(s)) ep += x.p;
-      });
+      },
+      budget_bytes);
+  if (!whole) return std::nullopt;
   return ep;
 }
 

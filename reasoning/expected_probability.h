@@ -3,7 +3,9 @@
 // event tree, never leaf by leaf.
 #pragma once
 
+#include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,6 +28,18 @@ PlanEvaluation evaluatePlan(const Domain& d, const FailureModel& m, const Belief
                             const Plan& plan, const std::function<bool(const State&)>& goal,
                             const std::function<double(const State&)>& value = {});
 
+// The memory a pass of `ep` may use for its tables of distinct states: a
+// plan whose layers need more is answered "beyond the memory budget".
+constexpr size_t kPassBudgetBytes = size_t{256} << 20;
+
+// evaluatePlan, giving up (nullopt) as soon as the tables of distinct states
+// hold more than `budget_bytes`, instead of growing without bound.
+std::optional<PlanEvaluation> evaluatePlanWithin(const Domain& d, const FailureModel& m,
+                                                 const Belief& b, const Plan& plan,
+                                                 const std::function<bool(const State&)>& goal,
+                                                 const std::function<double(const State&)>& value,
+                                                 size_t budget_bytes);
+
 // EP(G | plan) for a goal G that is a conjunction of fluent literals,
 // written as percepts (isOn, isHolding, isEEAt, isClear with value 0 or 1;
 // unknown ones are ignored): the number evaluatePlan gives for that goal,
@@ -34,6 +48,10 @@ PlanEvaluation evaluatePlan(const Domain& d, const FailureModel& m, const Belief
 // satisfies G). Only EP: no leaf count, no expected value.
 double literalGoalProbability(const Domain& d, const FailureModel& m, const Belief& b,
                               const Plan& plan, const Percepts& goal);
+// The same within a memory budget, as evaluatePlanWithin.
+std::optional<double> literalGoalProbabilityWithin(const Domain& d, const FailureModel& m,
+                                                   const Belief& b, const Plan& plan,
+                                                   const Percepts& goal, size_t budget_bytes);
 // The literals of idealGoal(d, ideal): the On atoms of the ideal outcome,
 // and isHolding(x) true for the payload it holds, false for the others.
 Percepts idealGoalLiterals(const Domain& d, const State& ideal);

@@ -53,19 +53,64 @@ Towers towersFromJson(const nlohmann::json& j, const std::string& what) {
   return t;
 }
 
-State parseState(const Domain& d, const std::string& text, const std::string& what) {
-  nlohmann::json j;
+namespace {
+
+// The JSON of `text`; InputError("<what>: not JSON ...") naming where it
+// stops parsing, without the parser's own wording.
+nlohmann::json parseJson(const std::string& text, const std::string& what) {
   try {
-    j = nlohmann::json::parse(text);
+    return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(what + ": not JSON: " + e.what());
+    throw InputError(what + ": not JSON (a syntax error at character " + std::to_string(e.byte) +
+                     ")");
   }
+}
+
+}  // namespace
+
+State parseState(const Domain& d, const std::string& text, const std::string& what) {
+  nlohmann::json j = parseJson(text, what);
   try {
     return State::fromTowers(d, towersFromJson(j, what));
   } catch (const InputError& e) {
     if (e.message().rfind(what, 0) == 0) throw;
     throw InputError(what + ": " + e.message());
   }
+}
+
+GoalState parseGoalState(const Domain& d, const std::string& text, const std::string& what) {
+  const nlohmann::json j = parseJson(text, what);
+  auto bad = [&](const std::string& m) { return InputError(what + ": " + m); };
+  const Towers t = towersFromJson(j, what);
+  GoalState g;
+  std::vector<int> seen(d.numPayloads(), 0);
+  auto payload = [&](const std::string& n) {
+    auto id = d.find(n);
+    if (!id || !d.isPayload(*id)) throw bad("'" + n + "' is not a payload");
+    if (seen[*id]++) throw bad("payload '" + n + "' appears twice");
+    return *id;
+  };
+  for (auto& [l, stack] : t.towers) {
+    auto base = d.find(l);
+    if (!base || !d.isLandmark(*base)) throw bad("'" + l + "' is not a landmark");
+    if (stack.empty()) throw bad("the tower on '" + l + "' is empty");
+    PlaceId below = *base;
+    for (auto& n : stack) {
+      g.on.emplace_back(payload(n), below);
+      below = g.on.back().first;
+    }
+  }
+  for (auto& n : t.ground) g.on.emplace_back(payload(n), d.ground());
+  if (!t.holding.empty()) g.holding = payload(t.holding);
+  if (j.contains("ee")) {
+    auto ee = d.find(t.ee);
+    if (!ee || *ee == d.ground())
+      throw bad("ee '" + t.ee + "' is not a payload, landmark, l0 or lost");
+    g.ee = *ee;
+  }
+  if (g.on.empty() && g.holding == State::kNone && g.ee == State::kNone)
+    throw bad("a goal state names at least one payload");
+  return g;
 }
 
 }  // namespace pegaso

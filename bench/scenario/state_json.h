@@ -2,6 +2,9 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "reasoning/state.h"
 
@@ -13,5 +16,17 @@ nlohmann::json toJson(const Domain& d, const State& s);
 Towers towersFromJson(const nlohmann::json& j, const std::string& what);
 // Parses the text of a state ("{\"towers\": ...}") for the domain.
 State parseState(const Domain& d, const std::string& text, const std::string& what);
+
+// A goal written as a state: towers and ground of some payloads and,
+// optionally, the payload held and the tool's place; payloads it does not
+// name are free, and so is the hand when "holding" is null or left out.
+struct GoalState {
+  std::vector<std::pair<int, PlaceId>> on;  // (payload, support), as written
+  int holding = State::kNone;               // the payload "holding" names, if any
+  PlaceId ee = State::kNone;                // the place "ee" names, if any
+};
+// Parses a goal state, checked as a state is (known payloads, landmarks
+// and places, each payload once, the held one in no tower, no empty tower).
+GoalState parseGoalState(const Domain& d, const std::string& text, const std::string& what);
 
 }  // namespace pegaso
