@@ -92,6 +92,7 @@ void addDiagnose(CLI::App& app, Runner* selected) {
       FailureModel model = FailureModel::fromSpec(d, s.model);
       Preference pref =
           parsePreference(opts->preference.empty() ? s.model.preference : opts->preference);
+      checkOneLine(opts->plan, "--plan");
       Plan plan = parsePlan(d, opts->plan);
       State seen = parseState(d, opts->observed, "--observed");
       Diagnosis g = diagnose(d, model, Belief::known(State::initial(d, s)), plan,

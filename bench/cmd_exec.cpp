@@ -26,7 +26,7 @@ namespace {
 struct ExecOptions {
   std::string scenario;
   std::string plan;
-  std::optional<uint64_t> seed;
+  std::optional<std::string> seed;
   bool json = false;
   std::string out;
   bool frames = false;
@@ -47,11 +47,14 @@ nlohmann::json actionJson(const Domain& d, const ActionReport& r) {
 
 int exec(const ExecOptions& o) {
   const ScenarioFile s = loadScenario(o.scenario);
-  const uint64_t seed = o.seed.value_or(s.seed);
+  const uint64_t seed = seedOr(o.seed, s.seed);
   const Domain d = Domain::fromScenario(s);
+  checkOneLine(o.plan, "--plan");
   const Plan plan = parsePlan(d, o.plan);
   const std::filesystem::path out =
       o.out.empty() ? std::filesystem::path("out") / s.name : std::filesystem::path(o.out);
+  if (!o.out.empty() || o.frames)
+    checkOutputFolder(out, o.out.empty() ? "the output folder" : "--out");
 
   // Everything is computed before anything is written or printed.
   sim::World world(s, s.sim, s.vision, seed);

@@ -27,7 +27,7 @@ namespace {
 
 struct PerceiveOptions {
   std::string scenario;
-  std::optional<uint64_t> seed;
+  std::optional<std::string> seed;
   bool json = false;
   std::string out;
 };
@@ -140,7 +140,8 @@ void addPerceive(CLI::App& app, Runner* selected) {
   cmd->callback([selected, opts] {
     *selected = [opts] {
       ScenarioFile s = loadScenario(opts->scenario);
-      const uint64_t seed = opts->seed.value_or(s.seed);
+      const uint64_t seed = seedOr(opts->seed, s.seed);
+      if (!opts->out.empty()) checkOutputFolder(opts->out, "--out");
       sim::World world(s, s.sim, s.vision, seed);
       world.settle();
       sim::Renderer renderer(world.model());

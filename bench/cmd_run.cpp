@@ -22,7 +22,7 @@ namespace {
 
 struct RunOptions {
   std::string scenario;
-  std::optional<uint64_t> seed;
+  std::optional<std::string> seed;
   std::string out;
   bool json = false;
 };
@@ -33,9 +33,10 @@ double secondsSince(std::chrono::steady_clock::time_point t) {
 
 int run(const RunOptions& o) {
   const ScenarioFile s = loadScenario(o.scenario);
-  const uint64_t seed = o.seed.value_or(s.seed);
+  const uint64_t seed = seedOr(o.seed, s.seed);
   const std::filesystem::path out =
       o.out.empty() ? std::filesystem::path("out") / s.name : std::filesystem::path(o.out);
+  checkOutputFolder(out, o.out.empty() ? "the output folder" : "--out");
 
   // Everything is computed before anything is written: no partial output.
   auto t0 = std::chrono::steady_clock::now();

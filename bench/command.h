@@ -3,7 +3,10 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <functional>
+#include <optional>
+#include <string>
 
 namespace pegaso::cli {
 
@@ -22,5 +25,16 @@ void addDiagnose(CLI::App& app, Runner* selected);
 void addTasks(CLI::App& app, Runner* selected);
 void addPerceive(CLI::App& app, Runner* selected);
 void addExec(CLI::App& app, Runner* selected);
+
+// The values of the command line that CLI11 takes as plain text, checked
+// here (cmd_args.cpp); each throws InputError("--option: ...") when bad.
+
+// `text` for a one-line message: quoted, control characters escaped.
+std::string quoted(const std::string& text);
+// --seed: a decimal integer in [0, 2^64 - 1], digits only; `fallback` when
+// the option was not given.
+uint64_t seedOr(const std::optional<std::string>& text, uint64_t fallback);
+// --plan: one line, no control characters.
+void checkOneLine(const std::string& text, const std::string& option);
 
 }  // namespace pegaso::cli

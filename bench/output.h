@@ -13,6 +13,12 @@ namespace pegaso {
 // parent folders. Throws std::runtime_error naming the path on failure.
 void writeFileAtomic(const std::filesystem::path& path, const std::string& content);
 
+// Checks, before anything is computed or written, that `dir` is a folder
+// results can be written into: an existing writable folder, or one that
+// can be created (its nearest existing ancestor is a writable folder).
+// Creates nothing; throws InputError("<what>: ...") otherwise.
+void checkOutputFolder(const std::filesystem::path& dir, const std::string& what);
+
 // A frame's colour image as PNG bytes. Throws std::runtime_error if OpenCV
 // cannot encode it.
 std::string encodePng(const sim::Frame& f);

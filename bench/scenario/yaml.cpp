@@ -2,8 +2,10 @@
 // ranges of every section; checks across sections are validate.cpp.
 #include "bench/scenario/yaml.h"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
+#include <type_traits>
 
 #include "bench/scenario/field.h"
 #include "bench/scenario/validate.h"
@@ -41,6 +43,48 @@ constexpr NamedColor kColors[] = {
     {"cyan", {0, 1, 1}}, {"magenta", {1, 0, 1}}, {"orange", {1, 0.5, 0}}, {"white", {1, 1, 1}},
 };
 
+// What the simulator, the renderer and the controller's search can honour
+// (docs/scenario-format.md): a value outside is rejected by check
+// rather than left to run for hours or fail deep inside a run.
+constexpr double kMinTimestep = 1e-4, kMaxTimestep = 0.01;  // s: the arm and contacts are stable
+constexpr double kMaxGravity = 20;                          // m/s^2, magnitude
+constexpr int kMinImageSide = 16, kMaxImageSide = 4096;     // pixels, the offscreen buffer
+constexpr double kMaxHalfSize = 0.1;                        // m, a payload's half-size
+constexpr double kMaxMass = 5;                              // kg, a payload
+constexpr double kMaxPalletSide = 2;                        // m
+constexpr int kMaxTasks = 1000, kMaxDepth = 100, kMaxTraces = 100000;
+constexpr size_t kMaxNameLength = 64;
+
+// A value already read from f must lie in [lo, hi].
+template <class T>
+T within(const Field& f, T v, T lo, T hi, const std::string& unit, const std::string& why) {
+  auto show = [](T x) {
+    if constexpr (std::is_integral_v<T>)
+      return std::to_string(x);
+    else
+      return showNumber(x);
+  };
+  if (v < lo || v > hi)
+    f.fail(show(v) + unit + " is outside [" + show(lo) + ", " + show(hi) + "]" + unit + " (" + why +
+           ")");
+  return v;
+}
+
+// A scenario's name, which names its output folder out/<name>: a letter,
+// digit or '_', then letters, digits, '_', '-' or '.'; never a path.
+bool safeScenarioName(const std::string& n) {
+  auto word = [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+  };
+  if (n.empty() || n.size() > kMaxNameLength || !word(n[0])) return false;
+  for (char c : n)
+    if (!word(c) && c != '-' && c != '.') return false;
+  return true;
+}
+
+const char* const kNameRule =
+    "a letter, digit or '_', then letters, digits, '_', '-' or '.', at most 64 in all";
+
 class Parser {
  public:
   explicit Parser(const std::filesystem::path& file) { src_.file = s_.file = file.string(); }
@@ -50,7 +94,15 @@ class Parser {
                              "model", "injection", "controller", "vision", "sim"},
                             {"world", "initial", "goal"});
     s_.name = std::filesystem::path(s_.file).stem().string();
-    if (auto* f = find(top, "name")) s_.name = nonEmpty(*f);
+    if (auto* f = find(top, "name")) {
+      s_.name = nonEmpty(*f);
+      if (!safeScenarioName(s_.name))
+        f->fail("\"" + s_.name + "\" is not a scenario name (" + kNameRule +
+                "; it names the output folder out/<name>)");
+    } else if (!safeScenarioName(s_.name)) {
+      root.fail("the file's stem \"" + s_.name + "\" is not a scenario name (" + kNameRule +
+                "); give the scenario a name");
+    }
     if (auto* f = find(top, "description")) s_.description = f->string();
     if (auto* f = find(top, "seed")) s_.seed = f->unsignedInt();
     world(*find(top, "world"));
@@ -97,7 +149,11 @@ class Parser {
     if (auto* p = find(e, "pallet")) {
       auto pe = p->entries({"at", "size"}, {});
       if (auto* a = find(pe, "at")) s_.pallet.at = toArray<2>(a->numbers(2));
-      if (auto* z = find(pe, "size")) s_.pallet.size = toArray<2>(z->numbers(2, &Field::positive));
+      if (auto* z = find(pe, "size")) {
+        s_.pallet.size = toArray<2>(z->numbers(2, &Field::positive));
+        for (auto& item : z->items())
+          within(item, item.positive(), 0.0, kMaxPalletSide, " m", "twice the arm's reach");
+      }
     }
     auto landmarks = find(e, "landmarks")->items();
     if (landmarks.empty()) find(e, "landmarks")->fail("a world needs at least one landmark");
@@ -136,9 +192,11 @@ class Parser {
                 (count > 1 ? "s" : "") + " (" + meaning + "), got " +
                 std::to_string(size.items().size()));
     auto v = size.numbers(count, &Field::positive);
-    for (size_t i = 0; i < count; ++i) p.size[i] = v[i];
+    for (size_t i = 0; i < count; ++i)
+      p.size[i] = within(size.items()[i], v[i], 0.0, kMaxHalfSize, " m", "what the gripper holds");
     color(*find(e, "color"), p);
-    if (auto* m = find(e, "mass")) p.mass = m->positive();
+    if (auto* m = find(e, "mass"))
+      p.mass = within(*m, m->positive(), 0.0, kMaxMass, " kg", "what the arm lifts");
     return p;
   }
 
@@ -267,9 +325,13 @@ class Parser {
     auto e = f.entries({"min_safety", "max_tasks", "max_depth", "max_traces", "observe"}, {});
     auto& c = s_.controller;
     if (auto* v = find(e, "min_safety")) c.min_safety = v->numberIn(0, 1);
-    if (auto* v = find(e, "max_tasks")) c.max_tasks = v->positiveInt();
-    if (auto* v = find(e, "max_depth")) c.max_depth = v->positiveInt();
-    if (auto* v = find(e, "max_traces")) c.max_traces = v->positiveInt();
+    const char* search = "a search that ends";
+    if (auto* v = find(e, "max_tasks"))
+      c.max_tasks = within(*v, v->positiveInt(), 1, kMaxTasks, "", "a run that ends");
+    if (auto* v = find(e, "max_depth"))
+      c.max_depth = within(*v, v->positiveInt(), 1, kMaxDepth, "", search);
+    if (auto* v = find(e, "max_traces"))
+      c.max_traces = within(*v, v->positiveInt(), 1, kMaxTraces, "", search);
     if (auto* v = find(e, "observe")) c.observe = v->oneOf({"after_task", "after_action"});
   }
 
@@ -287,8 +349,11 @@ class Parser {
         v.cameras.push_back(cam);
       }
     }
-    if (auto* w = find(e, "width")) v.width = w->positiveInt();
-    if (auto* h = find(e, "height")) v.height = h->positiveInt();
+    const char* buffer = "what the offscreen buffer renders";
+    if (auto* w = find(e, "width"))
+      v.width = within(*w, w->positiveInt(), kMinImageSide, kMaxImageSide, " px", buffer);
+    if (auto* h = find(e, "height"))
+      v.height = within(*h, h->positiveInt(), kMinImageSide, kMaxImageSide, " px", buffer);
     if (auto* n = find(e, "noise")) {
       auto ne = n->entries({"rgb_sigma", "depth_sigma"}, {});
       if (auto* x = find(ne, "rgb_sigma")) v.noise.rgb_sigma = x->nonNegative();
@@ -298,8 +363,17 @@ class Parser {
 
   void sim(const Field& f) {
     auto e = f.entries({"timestep", "gravity"}, {});
-    if (auto* t = find(e, "timestep")) s_.sim.timestep = t->positive();
-    if (auto* g = find(e, "gravity")) s_.sim.gravity = toArray<3>(g->numbers(3));
+    if (auto* t = find(e, "timestep"))
+      s_.sim.timestep = within(*t, t->positive(), kMinTimestep, kMaxTimestep, " s",
+                               "where the arm and its contacts are stable");
+    if (auto* g = find(e, "gravity")) {
+      s_.sim.gravity = toArray<3>(g->numbers(3));
+      const auto& a = s_.sim.gravity;
+      double magnitude = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+      if (magnitude > kMaxGravity)
+        g->fail("magnitude " + showNumber(magnitude) + " m/s^2 is above " +
+                showNumber(kMaxGravity) + " m/s^2 (what the arm holds against)");
+    }
   }
 
   ScenarioFile s_;

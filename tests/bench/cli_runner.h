@@ -40,10 +40,12 @@ inline fs::path testDir(const std::string& what) {
   return dir;
 }
 
-// Runs `pegaso args`, capturing stdout, stderr and the exit code.
-inline Result pegaso(const std::string& args) {
+// Runs `pegaso args` (in folder `cwd` when given), capturing stdout, stderr
+// and the exit code.
+inline Result pegaso(const std::string& args, const fs::path& cwd = {}) {
   fs::path dir = testDir("cli");
-  std::string cmd = shellQuote(PEGASO_BIN) + " " + args + " >" +
+  std::string cd = cwd.empty() ? "" : "cd " + shellQuote(cwd.string()) + " && ";
+  std::string cmd = cd + shellQuote(PEGASO_BIN) + " " + args + " >" +
                     shellQuote((dir / "out").string()) + " 2>" + shellQuote((dir / "err").string());
   int status = std::system(cmd.c_str());
   Result r;

@@ -119,6 +119,22 @@ const Rule kRules[] = {
     {"noise_negative", 31, {"vision.noise.depth_sigma", ">= 0"}},
     {"timestep_not_positive", 32, {"sim.timestep", "> 0"}},
     {"gravity_count", 32, {"sim.gravity", "3 numbers", "got 2"}},
+    // Settings beyond what the simulator, renderer and search honour.
+    {"timestep_too_small", 32, {"sim.timestep", "1e-06 s", "outside [0.0001, 0.01] s"}},
+    {"timestep_too_large", 32, {"sim.timestep", "0.05 s", "outside [0.0001, 0.01] s"}},
+    {"gravity_too_strong", 32, {"sim.gravity", "magnitude 1000", "above 20"}},
+    {"width_too_large", 31, {"vision.width", "100000 px", "outside [16, 4096] px"}},
+    {"height_too_small", 31, {"vision.height", "8 px", "outside [16, 4096] px"}},
+    {"max_tasks_too_large", 30, {"controller.max_tasks", "1000000000", "outside [1, 1000]"}},
+    {"max_depth_too_large", 30, {"controller.max_depth", "100000", "outside [1, 100]"}},
+    {"max_traces_too_large", 30, {"controller.max_traces", "10000000", "outside [1, 100000]"}},
+    {"payload_size_too_large", 15, {"world.payloads[3].size[0]", "10 m", "outside [0, 0.1] m"}},
+    {"mass_too_large", 13, {"world.payloads[1].mass", "1000 kg", "outside [0, 5] kg"}},
+    {"pallet_too_large", 5, {"world.pallet.size[0]", "100 m", "outside [0, 2] m"}},
+    // A scenario's name names its output folder: never a path.
+    {"name_escapes", 2, {"\"../../escaped\" is not a scenario name", "out/<name>"}},
+    {"name_dot", 2, {"\"..\" is not a scenario name"}},
+    {"name_absolute", 2, {"\"/tmp/escaped\" is not a scenario name"}},
     // The task file.
     {"tasks_missing",
      21,

@@ -1,0 +1,52 @@
+// Checks of command-line values beyond what CLI11 parses (command.h).
+#include <charconv>
+#include <cstdio>
+
+#include "bench/command.h"
+#include "reasoning/error.h"
+
+namespace pegaso::cli {
+
+std::string quoted(const std::string& text) {
+  std::string out = "\"";
+  for (unsigned char c : text) {
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '"' || c == '\\') {
+      out += '\\';
+      out += static_cast<char>(c);
+    } else if (c < 0x20 || c == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out + "\"";
+}
+
+uint64_t seedOr(const std::optional<std::string>& text, uint64_t fallback) {
+  if (!text) return fallback;
+  const std::string& s = *text;
+  uint64_t v = 0;
+  bool digits = !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+  auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (!digits || ec != std::errc{} || end != s.data() + s.size())
+    throw InputError("--seed: expected a decimal integer in [0, 18446744073709551615], got " +
+                     quoted(s));
+  return v;
+}
+
+void checkOneLine(const std::string& text, const std::string& option) {
+  for (size_t i = 0; i < text.size(); ++i) {
+    unsigned char c = static_cast<unsigned char>(text[i]);
+    if ((c < 0x20 && c != '\t') || c == 0x7f)
+      throw InputError(option + ": " +
+                       (c == '\n' || c == '\r' ? "a line break" : "a control character") +
+                       " at character " + std::to_string(i + 1) + " of " + quoted(text) +
+                       "; write it on one line");
+  }
+}
+
+}  // namespace pegaso::cli
