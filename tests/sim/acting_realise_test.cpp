@@ -8,22 +8,17 @@
 #include <memory>
 
 #include "bench/acting.h"
-#include "bench/scenario/yaml.h"
 #include "sim/arm_geometry.h"
 #include "sim/realise.h"
 #include "sim/truth.h"
+#include "tests/fixtures/world.h"
 
 namespace pegaso {
 namespace {
 
 class RealiseTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    s_ = loadScenario(std::string(PEGASO_SOURCE_DIR) + "/scenarios/express_pallet.yaml");
-    w_ = std::make_unique<sim::World>(s_, s_.sim, s_.vision, 5);
-    w_->settle();
-    actor_ = std::make_unique<Actor>(s_, *w_, 11);
-  }
+  void SetUp() override { actor_ = std::make_unique<Actor>(s_, *w_, 11); }
   PlaceId id(const char* name) const { return *w_->domain().find(name); }
   Action act(const char* text) const { return parseAction(w_->domain(), text); }
   // Realises an outcome and checks the truth; returns the report.
@@ -59,8 +54,9 @@ class RealiseTest : public ::testing::Test {
     }
   }
 
-  ScenarioFile s_;
-  std::unique_ptr<sim::World> w_;
+  fixtures::ShippedWorld shipped_{"express_pallet.yaml", 5};
+  const ScenarioFile& s_ = shipped_.s;
+  sim::World* w_ = &shipped_.world;
   std::unique_ptr<Actor> actor_;
 };
 

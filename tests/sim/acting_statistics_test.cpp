@@ -9,6 +9,7 @@
 #include "bench/acting.h"
 #include "bench/scenario/yaml.h"
 #include "sim/injector.h"
+#include "tests/fixtures/world.h"
 
 namespace pegaso {
 namespace {
@@ -61,8 +62,7 @@ void tally(const Domain& d, const FailureModel& m, State s, const Event& history
 }
 
 TEST(ActingStatistics, TwoHundredExecutionsMatchTheModel) {
-  const ScenarioFile s =
-      loadScenario(std::string(PEGASO_SOURCE_DIR) + "/scenarios/express_pallet.yaml");
+  const ScenarioFile s = loadScenario(fixtures::shippedScenarioPath("express_pallet.yaml"));
   const Domain d = Domain::fromScenario(s);
   const FailureModel model = FailureModel::fromSpec(d, s.injected());
   const Plan plan = parsePlan(d, kPlan);
