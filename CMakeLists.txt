@@ -27,7 +27,7 @@ endif()
 find_package(Threads REQUIRED)
 find_package(mujoco 2.2 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 find_package(fcl REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -35,6 +35,9 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# PNG output: a small encoder instead of OpenCV's image codecs (which load
+# GDAL and a hundred more libraries at every start).
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 # Debian's mujoco target names /usr/include/libqhull_r/, which exists only with
 # libqhull-dev; keep the include directories that exist.
 get_target_property(_mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)

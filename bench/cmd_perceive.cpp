@@ -6,7 +6,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <optional>
 #include <random>
 #include <sstream>
@@ -15,8 +15,8 @@
 #include "bench/command.h"
 #include "bench/output.h"
 #include "bench/perceive_scene.h"
-#include "bench/scenario/yaml.h"
 #include "bench/scenario/state_json.h"
+#include "bench/scenario/yaml.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
 #include "vision/annotate.h"
@@ -155,10 +155,10 @@ void addPerceive(CLI::App& app, Runner* selected) {
       const nlohmann::json j = toJson(d, p, seed);
       std::string text = opts->json ? j.dump() + "\n" : toText(d, s, p, j["state"]);
       if (!opts->out.empty()) {
-        std::vector<uint8_t> png;
-        cv::imencode(".png", vision::annotate(views, p, perceiver.spec()), png);
+        cv::Mat rgb;
+        cv::cvtColor(vision::annotate(views, p, perceiver.spec()), rgb, cv::COLOR_BGR2RGB);
         writeFileAtomic(std::filesystem::path(opts->out) / "perceive.png",
-                        std::string(png.begin(), png.end()));
+                        encodePng(rgb.cols, rgb.rows, rgb.ptr<uint8_t>()));
       }
       std::cout << text << std::flush;
       return kOk;

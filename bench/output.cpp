@@ -1,15 +1,13 @@
 #include "bench/output.h"
 
+#include <spng.h>
 #include <unistd.h>
 
-#include <cstdint>
+#include <cstdlib>
 #include <fstream>
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
+#include <memory>
 #include <stdexcept>
 #include <system_error>
-#include <vector>
 
 #include "reasoning/error.h"
 
@@ -55,13 +53,36 @@ void checkOutputFolder(const std::filesystem::path& dir, const std::string& what
     throw InputError(what + ": cannot write in " + existing.string());
 }
 
+std::string encodePng(int width, int height, const uint8_t* rgb) {
+  const auto fail = [](int err) {
+    throw std::runtime_error(std::string("cannot encode an image as PNG: ") + spng_strerror(err));
+  };
+  if (width <= 0 || height <= 0) fail(SPNG_EINVAL);
+  std::unique_ptr<spng_ctx, void (*)(spng_ctx*)> ctx(spng_ctx_new(SPNG_CTX_ENCODER), spng_ctx_free);
+  if (!ctx) fail(SPNG_EMEM);
+  spng_ihdr ihdr{};
+  ihdr.width = static_cast<uint32_t>(width);
+  ihdr.height = static_cast<uint32_t>(height);
+  ihdr.bit_depth = 8;
+  ihdr.color_type = SPNG_COLOR_TYPE_TRUECOLOR;
+  // Fast deflate, as frames are many and mostly flat colour.
+  int err = spng_set_option(ctx.get(), SPNG_ENCODE_TO_BUFFER, 1);
+  if (!err) err = spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, 1);
+  if (!err) err = spng_set_ihdr(ctx.get(), &ihdr);
+  const size_t bytes = size_t(3) * size_t(width) * size_t(height);
+  if (!err) err = spng_encode_image(ctx.get(), rgb, bytes, SPNG_FMT_PNG, SPNG_ENCODE_FINALIZE);
+  if (err) fail(err);
+  size_t size = 0;
+  std::unique_ptr<void, void (*)(void*)> png(spng_get_png_buffer(ctx.get(), &size, &err),
+                                             std::free);
+  if (!png) fail(err ? err : SPNG_EMEM);
+  return std::string(static_cast<const char*>(png.get()), size);
+}
+
 std::string encodePng(const sim::Frame& f) {
-  cv::Mat rgb(f.height, f.width, CV_8UC3, const_cast<uint8_t*>(f.rgb.data()));
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);  // OpenCV writes BGR
-  std::vector<uchar> png;
-  if (!cv::imencode(".png", bgr, png)) throw std::runtime_error("cannot encode a frame as PNG");
-  return std::string(png.begin(), png.end());
+  if (f.rgb.size() != size_t(3) * size_t(f.width) * size_t(f.height))
+    throw std::runtime_error("cannot encode a frame as PNG: its size does not match its pixels");
+  return encodePng(f.width, f.height, f.rgb.data());
 }
 
 }  // namespace pegaso

@@ -2,6 +2,7 @@
 // frames as PNG.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -19,8 +20,11 @@ void writeFileAtomic(const std::filesystem::path& path, const std::string& conte
 // Creates nothing; throws InputError("<what>: ...") otherwise.
 void checkOutputFolder(const std::filesystem::path& dir, const std::string& what);
 
-// A frame's colour image as PNG bytes. Throws std::runtime_error if OpenCV
-// cannot encode it.
+// An 8-bit RGB image (3 bytes a pixel, R G B, rows from the top, no padding)
+// as PNG bytes. Throws std::runtime_error if it cannot be encoded.
+std::string encodePng(int width, int height, const uint8_t* rgb);
+
+// A frame's colour image as PNG bytes.
 std::string encodePng(const sim::Frame& f);
 
 }  // namespace pegaso

@@ -1,18 +1,22 @@
 #!/usr/bin/env bash
 # pegaso's one-command setup: install what is missing, build, then either run
-# the default scenario (`run`) or the whole test suite (`test`). Idempotent.
-# Environment: PEGASO_BUILD (build folder, default build), PEGASO_SANITIZE=ON
-# (ASan+UBSan build), PEGASO_WERROR=ON (warnings are errors), PEGASO_TEST_LABELS
-# (a ctest label regex: only those modules' tests).
+# the default scenario (`run`: only pegaso is built) or the test suite
+# (`test`). Idempotent.
+# Environment: PEGASO_BUILD (build folder, default build), PEGASO_SANITIZE
+# (ON or address: ASan+UBSan build; thread: ThreadSanitizer build),
+# PEGASO_WERROR=ON (warnings are errors), PEGASO_TARGETS (test: the targets
+# to build, default all), PEGASO_TEST_LABELS (a ctest label regex: only
+# those modules' tests).
 set -euo pipefail
 mode=${1:-}
 case "$mode" in run|test) ;; *) echo "usage: bench/quickstart.sh run|test" >&2; exit 2;; esac
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
 
+# What pegaso needs; the tests and benchmarks need GoogleTest and Google Benchmark too.
 packages=(g++ cmake make pkg-config libmujoco-dev libosmesa6-dev libopencv-dev libfcl-dev
-  libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev libyaml-cpp-dev nlohmann-json3-dev
-  libcli11-dev libspdlog-dev)
+  libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libspng-dev)
+[ "$mode" = test ] && packages+=(libgtest-dev libgmock-dev libbenchmark-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -26,15 +30,20 @@ fi
 
 build=${PEGASO_BUILD:-build}
 sanitize=${PEGASO_SANITIZE:-OFF}
-type=Release; benchmarks=ON
+type=Release; benchmarks=ON; testing=ON
 flags=()
 # Sanitized: -O1 and line tables only (full debug info doubles the build).
-if [ "$sanitize" = ON ]; then
-  type=RelWithDebInfo; benchmarks=OFF; flags=(-DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG")
-fi
+case "$sanitize" in
+  OFF|off) ;;
+  *) type=RelWithDebInfo; benchmarks=OFF; flags=(-DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG");;
+esac
+# A run builds pegaso alone: no tests, no benchmarks.
+targets=(${PEGASO_TARGETS:-all})
+[ "$mode" = run ] && { testing=OFF; benchmarks=OFF; targets=(pegaso); }
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=$type -DPEGASO_SANITIZE="$sanitize" \
-  -DPEGASO_WERROR="${PEGASO_WERROR:-OFF}" -DPEGASO_BENCHMARKS=$benchmarks "${flags[@]}" >/dev/null
-cmake --build "$build" -j "$(nproc)"
+  -DPEGASO_WERROR="${PEGASO_WERROR:-OFF}" -DPEGASO_BENCHMARKS=$benchmarks \
+  -DBUILD_TESTING=$testing "${flags[@]}" >/dev/null
+cmake --build "$build" -j "$(nproc)" --target "${targets[@]}"
 
 if [ "$mode" = run ]; then
   out=out/express_pallet

@@ -1,4 +1,6 @@
-pegaso_library(sim reasoning mujoco::mujoco PkgConfig::OSMESA Eigen3::Eigen)
+# OSMesa is opened when the first Renderer starts (osmesa.h): headers only here.
+pegaso_library(sim reasoning mujoco::mujoco Eigen3::Eigen ${CMAKE_DL_LIBS})
+target_include_directories(sim PRIVATE ${OSMESA_INCLUDE_DIRS})
 
 # assets/arm.xml is compiled into the library, so a model never depends on
 # the working directory or an installed asset path.

@@ -1,7 +1,5 @@
 #include "sim/renderer.h"
 
-#include <GL/osmesa.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,6 +7,7 @@
 #include <vector>
 
 #include "sim/mujoco_handles.h"
+#include "sim/osmesa.h"
 #include "sim/world.h"
 
 namespace pegaso::sim {
@@ -31,21 +30,21 @@ struct Renderer::Gl {
   std::vector<float> depth;
 
   void makeCurrent() {
-    if (!OSMesaMakeCurrent(osmesa, window.data(), GL_UNSIGNED_BYTE, 64, 64))
+    if (!osmesaApi().makeCurrent(osmesa, window.data(), GL_UNSIGNED_BYTE, 64, 64))
       throw MujocoError("osmesa: cannot make the context current");
   }
   ~Gl() {
-    if (context_made && OSMesaMakeCurrent(osmesa, window.data(), GL_UNSIGNED_BYTE, 64, 64))
+    if (context_made && osmesaApi().makeCurrent(osmesa, window.data(), GL_UNSIGNED_BYTE, 64, 64))
       mjr_freeContext(&context);
     if (scene_made) mjv_freeScene(&scene);
-    if (osmesa) OSMesaDestroyContext(osmesa);
+    if (osmesa) osmesaApi().destroyContext(osmesa);
   }
 };
 
 Renderer::Renderer(const mjModel* m, RenderOptions options)
     : model_(m), options_(options), gl_(std::make_unique<Gl>()) {
   installMujocoHooks();
-  gl_->osmesa = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 8, nullptr);
+  gl_->osmesa = osmesaApi().createContextExt(OSMESA_RGBA, 24, 8, 8, nullptr);
   if (!gl_->osmesa) throw MujocoError("osmesa: cannot create a context");
   gl_->makeCurrent();
   mjv_defaultScene(&gl_->scene);
