@@ -63,6 +63,9 @@ nlohmann::json parseJson(const std::string& text, const std::string& what) {
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(what + ": not JSON (a syntax error at character " + std::to_string(e.byte) +
                      ")");
+  } catch (const nlohmann::json::exception&) {
+    // What parses but no state can hold: a number past a double's range.
+    throw InputError(what + ": not JSON a state can hold (a number out of range)");
   }
 }
 

@@ -3,7 +3,9 @@
 #include "bench/scenario/yaml.h"
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <type_traits>
 
@@ -381,10 +383,39 @@ class Parser {
   std::pair<int, int> formula_at_{1, 1};  // where goal.formula's text starts
 };
 
+// Where `text` stops being UTF-8, YAML's encoding (line, column), or nullopt
+// when all of it is. Overlong forms, surrogates and code points past
+// U+10FFFF count as not UTF-8: text that is not would not dump back as read.
+std::optional<std::pair<int, int>> firstNonUtf8(const std::string& text) {
+  int line = 1, column = 1;
+  for (size_t i = 0; i < text.size(); ++column) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    const int more = c < 0x80           ? 0
+                     : (c >> 5) == 0x6  ? 1
+                     : (c >> 4) == 0xE  ? 2
+                     : (c >> 3) == 0x1E ? 3
+                                        : -1;
+    if (more < 0 || i + more >= text.size()) return std::pair{line, column};
+    uint32_t cp = more == 0 ? c : c & (0x3F >> more);
+    for (int k = 1; k <= more; ++k) {
+      const auto b = static_cast<unsigned char>(text[i + k]);
+      if ((b & 0xC0) != 0x80) return std::pair{line, column};
+      cp = (cp << 6) | (b & 0x3F);
+    }
+    static constexpr uint32_t kLeast[] = {0, 0x80, 0x800, 0x10000};
+    if (cp < kLeast[more] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF))
+      return std::pair{line, column};
+    if (c == '\n') ++line, column = 0;
+    i += more + 1;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 ScenarioFile loadScenarioText(const std::string& yaml, const std::filesystem::path& file) {
   const std::string name = file.string();
+  if (auto at = firstNonUtf8(yaml)) throw InputError("not UTF-8 text", name, at->first, at->second);
   YAML::Node root = loadOneDocument(yaml, name);
   try {
     Parser parser(file);

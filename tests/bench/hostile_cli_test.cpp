@@ -96,6 +96,9 @@ TEST(JsonErrors, SayWhereWithoutTheParsersWords) {
       pegaso("diagnose " + shellQuote(kScenario) + " --plan 'goTo(p3)' --observed '{bad'");
   expectRejected(seen, "--observed: not JSON (a syntax error at character 2)");
   EXPECT_THAT(seen.err, ::testing::Not(HasSubstr("json.exception")));
+  // JSON whose number no double holds.
+  Result huge = pegaso(ep("--goal '{\"towers\": {\"l3\": [\"p3\"]}, \"x\": 3E3888}'"));
+  expectRejected(huge, "--goal: not JSON a state can hold (a number out of range)");
 }
 
 TEST(GoalStates, PassTheChecksOfAState) {

@@ -36,6 +36,7 @@ void PrintTo(const Rule& r, std::ostream* os) { *os << r.file; }
 const Rule kRules[] = {
     // YAML syntax and document shape.
     {"syntax", 8, {"YAML syntax"}},
+    {"not_utf8", 3, {"not UTF-8"}},
     {"empty", 1, {"empty"}},
     {"not_a_mapping", 2, {"mapping"}},
     {"two_documents", 32, {"one YAML document"}},
