@@ -7,6 +7,7 @@
 
 #include "reasoning/diagnosis.h"
 #include "reasoning/expected_probability.h"
+#include "tests/reasoning/expect_same.h"
 #include "tests/reasoning/fixtures.h"
 
 namespace pegaso {
@@ -30,18 +31,6 @@ struct Larger {
     return ps;
   }
 };
-
-void expectSame(const Diagnosis& a, const Diagnosis& b) {
-  EXPECT_EQ(a.consistent, b.consistent);
-  EXPECT_EQ(a.best.event, b.best.event);
-  EXPECT_EQ(a.best.probability, b.best.probability);
-  EXPECT_EQ(a.state, b.state);
-  EXPECT_EQ(a.state_posterior, b.state_posterior);
-  EXPECT_EQ(a.evidence, b.evidence);
-  ASSERT_EQ(a.alternatives.size(), b.alternatives.size());
-  for (size_t i = 0; i < a.alternatives.size(); ++i)
-    EXPECT_EQ(a.alternatives[i].event, b.alternatives[i].event);
-}
 
 class ScratchTest : public fixtures::ThreeByThree {
  protected:
