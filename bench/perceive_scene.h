@@ -31,16 +31,4 @@ vision::SceneSpec visionScene(const Scenario& s, const sim::World& w);
 std::vector<vision::View> renderViews(sim::Renderer& r, sim::World& w, const ScenarioFile& s,
                                       std::mt19937_64* rng = nullptr);
 
-struct RandomStateOptions {
-  int max_height = 4;   // payloads in a tower
-  double held = 0.3;    // chance that one payload is held
-  double ground = 0.2;  // chance that a payload lies on the ground
-};
-
-// A random valid state of the scenario's world: towers on random
-// landmarks, payloads on the ground, maybe one held, and the end effector
-// where it can be: a clear payload or landmark, l0 or lost when it holds
-// nothing; the held payload or lost when it holds one.
-Towers randomTowers(const Scenario& s, std::mt19937_64& rng, const RandomStateOptions& o = {});
-
 }  // namespace pegaso

@@ -16,6 +16,8 @@
 #include "bench/scenario/yaml.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
+#include "tests/fixtures/random_towers.h"
+#include "tests/fixtures/world.h"
 #include "vision/noise.h"
 #include "vision/perceiver.h"
 #include "vision/score.h"
@@ -31,21 +33,21 @@ struct Scene {
 
 struct Rig {
   explicit Rig(const std::string& file)
-      : s(loadScenario(PEGASO_SOURCE_DIR "/scenarios/" + file)),
-        world(s, s.sim, s.vision, 1),
+      : settled(file, 1),
+        s(settled.s),
+        world(settled.world),
         renderer(world.model()),
-        perceiver(visionScene(s, world)) {
-    world.settle();
-  }
+        perceiver(visionScene(s, world)) {}
   Scene scene() { return {renderViews(renderer, world, s), world.trueState()}; }
   // Rearranged into a random valid state drawn from `seed`.
-  Scene rearranged(uint64_t seed, RandomStateOptions o = {}) {
+  Scene rearranged(uint64_t seed, fixtures::RandomStateOptions o = {}) {
     std::mt19937_64 rng(seed);
-    arrangeScene(world, s, randomTowers(s, rng, o), seed);
+    arrangeScene(world, s, fixtures::randomTowers(s, rng, o), seed);
     return scene();
   }
-  ScenarioFile s;
-  sim::World world;
+  fixtures::SettledWorld settled;
+  const ScenarioFile& s;
+  sim::World& world;
   sim::Renderer renderer;
   vision::Perceiver perceiver;
 };
@@ -61,7 +63,7 @@ Rig& rig(const std::string& file) {
 
 void observation(benchmark::State& state, const std::string& file, bool held) {
   Rig& r = rig(file);
-  RandomStateOptions o;
+  fixtures::RandomStateOptions o;
   o.held = 1.0;
   const Scene scene = held ? r.rearranged(11, o) : r.scene();
   int known = 0;

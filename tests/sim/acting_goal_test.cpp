@@ -8,6 +8,7 @@
 #include "bench/scenario/yaml.h"
 #include "controller/golog/parser.h"
 #include "controller/golog/task_choice.h"
+#include "tests/fixtures/world.h"
 
 namespace pegaso {
 namespace {
@@ -23,15 +24,17 @@ ModelSpec alwaysSucceeds(ModelSpec m) {
 class ActingGoal : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ActingGoal, TopRankedTasksReachTheGoalInPhysics) {
-  ScenarioFile s = loadScenario(std::string(PEGASO_SOURCE_DIR) + "/scenarios/" + GetParam());
-  s.injection = alwaysSucceeds(s.injected());
+  ScenarioFile loaded = loadScenario(fixtures::shippedScenarioPath(GetParam()));
+  loaded.injection = alwaysSucceeds(loaded.injected());
+  const uint64_t seed = loaded.seed;
+  fixtures::SettledWorld settled(std::move(loaded), seed);
+  const ScenarioFile& s = settled.s;
+  sim::World& w = settled.world;
   const Domain d = Domain::fromScenario(s);
   const golog::Library lib = golog::loadLibrary(s.tasks_path, d);
   const golog::Goal goal = golog::Goal::fromScenario(d, s);
   const FailureModel model = FailureModel::fromSpec(d, s.model);  // as `pegaso tasks` ranks
   const TaskChoiceSettings settings = TaskChoiceSettings::fromSpec(s.controller);
-  sim::World w(s, s.sim, s.vision, s.seed);
-  w.settle();
   Actor actor(s, w, s.seed);
   ASSERT_EQ(actor.initial(), State::initial(d, s));
   std::string log;

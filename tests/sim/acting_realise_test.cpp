@@ -54,7 +54,7 @@ class RealiseTest : public ::testing::Test {
     }
   }
 
-  fixtures::ShippedWorld shipped_{"express_pallet.yaml", 5};
+  fixtures::SettledWorld shipped_{"express_pallet.yaml", 5};
   const ScenarioFile& s_ = shipped_.s;
   sim::World* w_ = &shipped_.world;
   std::unique_ptr<Actor> actor_;

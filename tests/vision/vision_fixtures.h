@@ -15,6 +15,8 @@
 #include "bench/scenario/yaml.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
+#include "tests/fixtures/random_towers.h"
+#include "tests/fixtures/world.h"
 #include "vision/perceiver.h"
 #include "vision/score.h"
 
@@ -23,20 +25,20 @@ namespace pegaso::vision::testing {
 // A world of scenario `s` (ground payloads placed by `seed`), settled.
 struct Rig {
   explicit Rig(ScenarioFile scenario, uint64_t seed = 1)
-      : s(std::move(scenario)),
-        world(s, s.sim, s.vision, seed),
+      : settled(std::move(scenario), seed),
+        s(settled.s),
+        world(settled.world),
         renderer(world.model()),
-        perceiver(visionScene(s, world)) {
-    world.settle();
-  }
+        perceiver(visionScene(s, world)) {}
   // The scenario's cameras now; with rng, its sensor noise from that stream.
   std::vector<View> views(std::mt19937_64* rng = nullptr) {
     return renderViews(renderer, world, s, rng);
   }
   Perception perceive(const State* belief) { return perceiver.perceive(views(), belief); }
 
-  ScenarioFile s;
-  sim::World world;
+  fixtures::SettledWorld settled;
+  const ScenarioFile& s;
+  sim::World& world;
   sim::Renderer renderer;
   Perceiver perceiver;
 };
@@ -64,7 +66,7 @@ inline Scored scoreScenario(const ScenarioFile& s, int draws, std::mt19937_64* n
   for (int i = 0; i <= draws; ++i) {
     if (i > 0) {
       std::mt19937_64 rng(1000 + i);
-      const Towers t = randomTowers(s, rng);
+      const Towers t = fixtures::randomTowers(s, rng);
       try {
         arrangeScene(rig.world, s, t, 1000 + i);
       } catch (const std::runtime_error&) {

@@ -29,7 +29,7 @@ class IkTest : public ::testing::Test {
       EXPECT_LE(q[j], arm_.upper(j)) << j;
     }
   }
-  fixtures::ShippedWorld shipped_{"express_pallet.yaml", 1};
+  fixtures::SettledWorld shipped_{"express_pallet.yaml", 1};
   const sim::World& w_ = shipped_.world;
   ArmModel arm_{w_.model()};
   Eigen::VectorXd home_ = Eigen::Map<const Eigen::VectorXd>(sim::kHomePose.data(), sim::kArmJoints);

@@ -25,7 +25,7 @@ class KinematicsTest : public ::testing::Test {
       q[j] = std::uniform_real_distribution<double>(arm_->lower(j), arm_->upper(j))(rng);
     return q;
   }
-  fixtures::ShippedWorld shipped_{"express_pallet.yaml", 1};
+  fixtures::SettledWorld shipped_{"express_pallet.yaml", 1};
   sim::World* w_ = &shipped_.world;
   std::unique_ptr<ArmModel> arm_;
   Eigen::VectorXd home_;

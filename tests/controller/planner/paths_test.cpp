@@ -44,7 +44,7 @@ class PathsTest : public ::testing::Test {
     return false;
   }
 
-  fixtures::ShippedWorld shipped_{"express_pallet.yaml", 1};
+  fixtures::SettledWorld shipped_{"express_pallet.yaml", 1};
   const ScenarioFile& s_ = shipped_.s;
   sim::World* w_ = &shipped_.world;
   std::unique_ptr<Planner> planner_;
