@@ -9,8 +9,8 @@
 #include <string>
 
 #include "bench/command.h"
-#include "bench/scenario/yaml.h"
 #include "bench/scenario/state_json.h"
+#include "bench/scenario/yaml.h"
 #include "reasoning/diagnosis.h"
 
 namespace pegaso::cli {

@@ -16,8 +16,8 @@
 #include "bench/acting.h"
 #include "bench/command.h"
 #include "bench/output.h"
-#include "bench/scenario/yaml.h"
 #include "bench/scenario/state_json.h"
+#include "bench/scenario/yaml.h"
 #include "sim/renderer.h"
 
 namespace pegaso::cli {

@@ -12,8 +12,8 @@
 
 #include "bench/command.h"
 #include "bench/output.h"
-#include "bench/scenario/yaml.h"
 #include "bench/scenario/state_json.h"
+#include "bench/scenario/yaml.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
 

@@ -4,8 +4,8 @@
 
 #include <random>
 
-#include "vision/settings.h"
 #include "vision/camera.h"
+#include "vision/settings.h"
 
 namespace pegaso::vision {
 

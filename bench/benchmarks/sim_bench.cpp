@@ -40,7 +40,8 @@ BENCHMARK(BM_WorldStep)->Arg(1)->Arg(100);
 
 void BM_BuildWorld(benchmark::State& state) {
   for (auto _ : state) {
-    sim::World w(expressPallet(), expressPallet().sim, expressPallet().vision, expressPallet().seed);
+    sim::World w(expressPallet(), expressPallet().sim, expressPallet().vision,
+                 expressPallet().seed);
     benchmark::DoNotOptimize(w.data());
   }
 }

@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "bench/scenario/yaml.h"
 #include "bench/scenario/state_json.h"
+#include "bench/scenario/yaml.h"
 #include "reasoning/diagnosis.h"
 #include "reasoning/expected_probability.h"
 #include "tests/bench/cli_runner.h"

@@ -24,7 +24,8 @@ using testing_cli::shellQuote;
 
 std::vector<fs::path> badFiles() {
   std::vector<fs::path> files;
-  for (auto& e : fs::directory_iterator(fs::path(PEGASO_SOURCE_DIR) / "tests" / "bench" / "scenario" / "data"))
+  for (auto& e : fs::directory_iterator(fs::path(PEGASO_SOURCE_DIR) / "tests" / "bench" /
+                                        "scenario" / "data"))
     if (e.path().extension() == ".yaml") files.push_back(e.path());
   std::sort(files.begin(), files.end());
   return files;
@@ -63,7 +64,8 @@ TEST(CheckCommand, EveryBadFileExitsTwoWithFileAndLine) {
 }
 
 TEST(CheckCommand, ResolvedOfABadFilePrintsNothing) {
-  auto f = fs::path(PEGASO_SOURCE_DIR) / "tests" / "bench" / "scenario" / "data" / "goal_cycle.yaml";
+  auto f =
+      fs::path(PEGASO_SOURCE_DIR) / "tests" / "bench" / "scenario" / "data" / "goal_cycle.yaml";
   Result r = pegaso("check --resolved " + shellQuote(f.string()));
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.out, "");
