@@ -69,7 +69,15 @@ Goal chooseGoal(const Domain& d, const State& s0, const Plan& plan,
   if (trimBlanks(*text).front() == '{') return stateGoal(d, *text);
   try {
     golog::Sentence f = golog::parseFormula(*text, d);
-    return {[f](const State& s) { return f.holds(s); }, std::nullopt, f.text()};
+    // Evaluating it can fail too (its budget): that is the goal's fault.
+    auto holds = [f](const State& s) {
+      try {
+        return f.holds(s);
+      } catch (const InputError& e) {
+        throw InputError("--goal: " + e.message());
+      }
+    };
+    return {holds, std::nullopt, f.text()};
   } catch (const InputError& e) {
     throw InputError("--goal: " + e.message());
   }

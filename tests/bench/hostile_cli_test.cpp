@@ -101,6 +101,13 @@ TEST(JsonErrors, SayWhereWithoutTheParsersWords) {
   expectRejected(huge, "--goal: not JSON a state can hold (a number out of range)");
 }
 
+TEST(GoalErrors, AFormulaPastTheEvaluationBudgetIsTheGoalsFault) {
+  std::string f;
+  for (int i = 0; i < 10; ++i) f += "forall x" + std::to_string(i) + " in Place: ";
+  expectRejected(pegaso(ep("--goal " + shellQuote(f + "true"))),
+                 "--goal: column 1: evaluation budget exceeded");
+}
+
 TEST(GoalStates, PassTheChecksOfAState) {
   expectRejected(pegaso(ep("--goal '{\"towers\": {\"l3\": [\"p3\",\"p3\"]}}'")),
                  "--goal: payload 'p3' appears twice");
