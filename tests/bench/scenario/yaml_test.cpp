@@ -214,6 +214,23 @@ TEST(ScenarioYaml, ErrorsNameTheFileGiven) {
   }
 }
 
+TEST(ScenarioYaml, WithoutANameTheFilesStemNamesItWhenItIsAName) {
+  EXPECT_EQ(load(kSimple).name, "inline");
+  const std::string text = std::string(kWorld) + kSimple;
+  for (const char* stem : {"two words", ".hidden", "caf\xc3\xa9"}) {
+    const std::string file =
+        std::string(PEGASO_SOURCE_DIR) + "/scenarios/" + stem + ".yaml";  // doc_paths: ignore
+    try {
+      loadScenarioText(text, file);
+      ADD_FAILURE() << stem << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), file);
+      EXPECT_THAT(e.message(), HasSubstr("is not a scenario name")) << e.what();
+      EXPECT_THAT(e.message(), HasSubstr("give the scenario a name")) << e.what();
+    }
+  }
+}
+
 // dump -> load -> dump: the same text and an equal scenario.
 void expectRoundTrip(const ScenarioFile& s) {
   std::string once = dumpScenarioYaml(s);
