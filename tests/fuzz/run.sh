@@ -9,6 +9,9 @@ cd "$root"
 build=$root/build-fuzz
 seconds=${PEGASO_FUZZ_SECONDS:-60}
 fuzzers=(fuzz_scenario fuzz_library fuzz_formula fuzz_state_plan)
+# AddressSanitizer's frames are several times a release build's; the task
+# language's search bound is sized for a release build on an 8 MiB stack.
+ulimit -s 65536 2>/dev/null || echo "fuzz: the stack stays at $(ulimit -s) KiB" >&2
 declare -A max_len=([fuzz_scenario]=65536 [fuzz_library]=65536 [fuzz_formula]=16384
   [fuzz_state_plan]=4096)
 
