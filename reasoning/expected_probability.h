@@ -30,7 +30,7 @@ PlanEvaluation evaluatePlan(const Domain& d, const FailureModel& m, const Belief
 
 // The memory a pass of `ep` may use for its tables of distinct states: a
 // plan whose layers need more is answered "beyond the memory budget".
-constexpr size_t kPassBudgetBytes = size_t{256} << 20;
+constexpr size_t kPassBudgetBytes = size_t{32} << 20;
 
 // evaluatePlan, giving up (nullopt) as soon as the tables of distinct states
 // hold more than `budget_bytes`, instead of growing without bound.
