@@ -11,7 +11,7 @@
 #include "controller/planner/planner.h"
 #include "reasoning/event.h"
 #include "sim/executor.h"
-#include "sim/injector.h"
+#include "reasoning/injector.h"
 #include "sim/world.h"
 
 namespace pegaso {
@@ -80,7 +80,7 @@ class Actor {
   sim::World& world_;
   Domain domain_;
   controller::Planner planner_;
-  sim::FailureInjector injector_;
+  FailureInjector injector_;
   std::mt19937_64 rng_;  // the realisation's own stream
   uint64_t seed_;
   State initial_;

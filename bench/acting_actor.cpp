@@ -74,7 +74,7 @@ ActionReport Actor::run(const Action& a, const Outcome& o, const State& before) 
     } else {
       // A failed grasp goes down and up without engaging; goTo and moveTo
       // turn back somewhere along their way.
-      const double fraction = a.type == ActionType::kGrasp ? 1.0 : 0.3 + 0.4 * sim::uniform01(rng_);
+      const double fraction = a.type == ActionType::kGrasp ? 1.0 : 0.3 + 0.4 * uniform01(rng_);
       track({controller::stopShortAndReturn(path->motions.front(), fraction,
                                             planner_.options().timing)},
             r);

@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "sim/executor.h"
-#include "sim/injector.h"
+#include "reasoning/injector.h"
 #include "sim/realise_ground.h"
 
 namespace pegaso::sim {

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "sim/arm_geometry.h"
-#include "sim/injector.h"
+#include "reasoning/injector.h"
 
 namespace pegaso::sim {
 

@@ -8,7 +8,7 @@
 
 #include "bench/acting.h"
 #include "bench/scenario/yaml.h"
-#include "sim/injector.h"
+#include "reasoning/injector.h"
 #include "tests/fixtures/world.h"
 
 namespace pegaso {
@@ -87,7 +87,7 @@ TEST(ActingStatistics, TwoHundredExecutionsMatchTheModel) {
   for (const auto& [event, t] : tallies) first += event.rfind("<0,goTo(p3)>", 0) == 0 ? t.n : 0;
   ASSERT_EQ(first, kRuns);
   for (const auto& [event, t] : tallies) {
-    auto [lo, hi] = sim::binomialInterval(t.n, t.p, 0.99);
+    auto [lo, hi] = binomialInterval(t.n, t.p, 0.99);
     EXPECT_GE(t.k, lo) << event << ": " << t.k << " of " << t.n << ", p = " << t.p;
     EXPECT_LE(t.k, hi) << event << ": " << t.k << " of " << t.n << ", p = " << t.p;
     RecordProperty(event, std::to_string(t.k) + "/" + std::to_string(t.n));

@@ -15,7 +15,7 @@
 #include "reasoning/event.h"
 #include "reasoning/failure_model.h"
 
-namespace pegaso::sim {
+namespace pegaso {
 
 class FailureInjector {
  public:
@@ -55,4 +55,4 @@ const Outcome& pickOutcome(const std::vector<Outcome>& outcomes, double u);
 // evidence that the injector does not follow its model.
 std::pair<int, int> binomialInterval(int n, double p, double mass);
 
-}  // namespace pegaso::sim
+}  // namespace pegaso

@@ -5,9 +5,9 @@
 #include <map>
 
 #include "reasoning/failure_model.h"
-#include "sim/injector.h"
+#include "reasoning/injector.h"
 
-namespace pegaso::sim {
+namespace pegaso {
 namespace {
 
 Domain domain() { return Domain({"p1", "p2", "p3"}, {"l1", "l2", "l3"}); }
@@ -109,4 +109,4 @@ TEST(Injector, SameSeedSameDraws) {
 }
 
 }  // namespace
-}  // namespace pegaso::sim
+}  // namespace pegaso

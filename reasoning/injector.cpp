@@ -1,9 +1,9 @@
-#include "sim/injector.h"
+#include "reasoning/injector.h"
 
 #include <cmath>
 #include <stdexcept>
 
-namespace pegaso::sim {
+namespace pegaso {
 
 double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
@@ -56,4 +56,4 @@ Outcome FailureInjector::inject(const State& s, const Action& a) {
   return o;
 }
 
-}  // namespace pegaso::sim
+}  // namespace pegaso
