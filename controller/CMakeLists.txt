@@ -1,2 +1,3 @@
 add_subdirectory(golog)
 add_subdirectory(planner)
+add_subdirectory(monitor)

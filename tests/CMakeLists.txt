@@ -23,6 +23,7 @@ pegaso_module_test(sim sim sim bench)
 pegaso_module_test(vision vision vision sim bench)
 pegaso_module_test(golog controller/golog golog scenario)
 pegaso_module_test(planner controller/planner planner bench)
+pegaso_module_test(monitor controller/monitor monitor scenario)
 pegaso_module_test(scenario bench/scenario scenario)
 pegaso_module_test(bench bench bench)
 # The CLI tests of bench/ run the built pegaso.

@@ -1,0 +1,93 @@
+// The monitor (docs/theory.md, "The closed loop"): the paper's cycle. While
+// the believed state does not satisfy the goal, choose the best safe
+// executable task instance (recovery first: while a payload is in a bad
+// position, the best safe instance that brings one out of it), execute its
+// trace blindly, observe, diagnose, replace the belief by the explained
+// situation (by the perceived state when the observation is unexplained), up
+// to max_tasks tasks.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "controller/golog/goal.h"
+#include "controller/golog/interpreter.h"
+#include "controller/golog/settings.h"
+#include "controller/golog/task_choice.h"
+#include "controller/monitor/world.h"
+#include "reasoning/belief.h"
+#include "reasoning/diagnosis.h"
+#include "reasoning/domain.h"
+#include "reasoning/failure_model.h"
+#include "reasoning/scenario.h"
+
+namespace pegaso::controller {
+
+enum class StopReason { kGoal, kNoTask, kNoSafeTask, kMaxTasks, kSimFault };
+// "goal", "no_task", "no_safe_task", "max_tasks", "sim_fault".
+const char* stopReasonName(StopReason r);
+
+// Where the belief after a task came from.
+enum class BeliefSource {
+  kExplained,  // the diagnosis's explained situation
+  kPerceived,  // unexplained: the state the percepts fix
+  kExpected,   // unexplained and the percepts fix no state: the trace's ideal outcome
+};
+const char* beliefSourceName(BeliefSource b);  // "explained", "perceived", "expected"
+
+// One task of a run, as the controller saw it.
+struct TaskRecord {
+  int index = 0;                      // 0, 1, ...
+  TaskInstance chosen;                // the task, its trace, EP and expected progress
+  std::vector<TaskInstance> refused;  // instances under min_safety, best first
+  std::vector<TaskInstance> beaten;   // the other safe instances, best first
+  State believed_before;              // the believed state the task was chosen in
+  Observation observation;
+  Diagnosis diagnosis;
+  BeliefSource belief_source = BeliefSource::kExplained;
+  State believed_after;          // the believed state after the task
+  double reasoning_seconds = 0;  // choosing and diagnosing
+};
+
+struct RunResult {
+  StopReason stop = StopReason::kGoal;
+  std::string fault;  // the WorldFault's message, for kSimFault
+  std::vector<TaskRecord> tasks;
+  State final_believed;
+  // For kNoSafeTask: every instance, all under min_safety, best first.
+  std::vector<TaskInstance> refused;
+  double reasoning_seconds = 0;
+};
+
+struct MonitorSettings {
+  TaskChoiceSettings choice;
+  int max_tasks = 20;
+  Preference preference = Preference::kMap;
+  int k_alternatives = 3;
+  // The scenario's controller block and its model's diagnosis preference.
+  static MonitorSettings fromSpec(const ControllerSpec& c, const ModelSpec& model);
+};
+
+class Monitor {
+ public:
+  // The library, goal and model are borrowed and must outlive the monitor.
+  Monitor(const Domain& d, const golog::Library& lib, const golog::Goal& goal,
+          const FailureModel& model, MonitorSettings settings);
+
+  // Runs the loop from the believed initial state. `after_task`, if set, is
+  // called after each task's diagnosis (the bench reads the world's truth
+  // there). A WorldFault ends the run with kSimFault; other exceptions pass.
+  RunResult run(World& world, const State& initial,
+                const std::function<void(const TaskRecord&)>& after_task = {}) const;
+
+ private:
+  const Domain& domain_;
+  const golog::Library& lib_;
+  const golog::Goal& goal_;
+  const FailureModel& model_;
+  MonitorSettings settings_;
+};
+
+}  // namespace pegaso::controller
