@@ -85,7 +85,11 @@ bool poss(const Domain& d, const State& s, const Action& a) {
   const bool empty_hand = s.holding() == State::kNone;
   switch (a.type) {
     case ActionType::kGoTo:
-      return empty_hand && (d.isPayload(a.x) || d.isLandmark(a.x) || a.x == d.l0());
+      // A payload under another, or a landmark with a tower on it, cannot be
+      // reached (docs/theory.md, "Control actions").
+      if (!empty_hand) return false;
+      if (a.x == d.l0()) return true;
+      return (d.isPayload(a.x) || d.isLandmark(a.x)) && s.clear(a.x);
     case ActionType::kGrasp:
       return empty_hand && d.isPayload(a.x) && s.ee() == a.x && s.clear(a.x);
     case ActionType::kMoveTo:

@@ -55,14 +55,39 @@ TEST_F(ActionTest, GoToNeedsAnEmptyHand) {
   EXPECT_TRUE(poss(d, s, Action::goTo(d.l0())));
   State held = holdingP2();
   EXPECT_FALSE(poss(d, held, Action::goTo(l2)));
+  EXPECT_FALSE(poss(d, held, Action::goTo(d.l0())));
   EXPECT_FALSE(poss(d, s, Action::goTo(d.ground())));
+  EXPECT_FALSE(poss(d, s, Action::goTo(d.lost())));
+}
+
+TEST_F(ActionTest, GoToNeedsAClearPlaceOrHome) {
+  EXPECT_FALSE(poss(d, s, Action::goTo(p1)));  // p2 is on p1
+  EXPECT_FALSE(poss(d, s, Action::goTo(l1)));  // a tower stands on l1
+  EXPECT_TRUE(poss(d, s, Action::goTo(p2)));   // the top of that tower
+  EXPECT_TRUE(poss(d, s, Action::goTo(p3)));   // a clear payload on ground
+  EXPECT_TRUE(poss(d, s, Action::goTo(l3)));   // a clear landmark
+  // Wherever the end effector is, even at the covered payload itself.
+  const State at_p1 = stacked("p1");
+  EXPECT_FALSE(poss(d, at_p1, Action::goTo(p1)));
+  EXPECT_TRUE(poss(d, at_p1, Action::goTo(d.l0())));
+  const State lost = stacked("lost");
+  EXPECT_FALSE(poss(d, lost, Action::goTo(l1)));
+  EXPECT_TRUE(poss(d, lost, Action::goTo(d.l0())));
+  // Once p2 is off p1, p1 and then l1 (p1 gone too) can be reached.
+  const State lifted = holdingP2();
+  State put = progress(d, lifted, Action::moveTo(p2, l2));
+  EXPECT_TRUE(poss(d, put, Action::goTo(p1)));
+  EXPECT_FALSE(poss(d, put, Action::goTo(l1)));
+  EXPECT_FALSE(poss(d, put, Action::goTo(l2)));
+  put.setOn(p1, d.ground());
+  EXPECT_TRUE(poss(d, put, Action::goTo(l1)));
 }
 
 TEST_F(ActionTest, GraspNeedsTheEndEffectorAtAClearPayloadAndAnEmptyHand) {
   State at_p2 = progress(d, s, Action::goTo(p2));
   EXPECT_TRUE(poss(d, at_p2, Action::grasp(p2)));
-  EXPECT_FALSE(poss(d, s, Action::grasp(p2)));  // the end effector is at l0
-  State at_p1 = progress(d, s, Action::goTo(p1));
+  EXPECT_FALSE(poss(d, s, Action::grasp(p2)));      // the end effector is at l0
+  State at_p1 = stacked("p1");                      // (reached before p2 was put on p1)
   EXPECT_FALSE(poss(d, at_p1, Action::grasp(p1)));  // p2 is on p1
   State at_p3 = progress(d, s, Action::goTo(p3));
   EXPECT_TRUE(poss(d, at_p3, Action::grasp(p3)));  // a payload on ground can be grasped

@@ -37,13 +37,14 @@ struct OnePayload {
 // goTo succeeds with 0.25 and never slips: <1,goTo(l1)>; <0,goTo(l1)> and
 // <0,goTo(l1)>; <1,goTo(l1)> both end at l1 with P = 0.25 * 0.75 = 0.1875,
 // one failure and no exogenous action each; both successes (0.0625) are
-// less probable. The first differing step decides: success first.
+// less probable. The first differing step decides: success first. (p1 lies
+// on ground here and in the next test: goTo reaches only clear landmarks.)
 TEST(TieOrder, SuccessBeforeFailure) {
   OnePayload w;
   ModelSpec spec;
   spec.goTo.p = 0.25;
   spec.slip_after_goTo = 0;
-  Diagnosis g = w.run(spec, {{{"l1", {"p1"}}}, {}, "", "l0"}, "goTo(l1); goTo(l1)",
+  Diagnosis g = w.run(spec, {{}, {"p1"}, "", "l0"}, "goTo(l1); goTo(l1)",
                       {Percept::isEEAt(id(w.d, "l1"), kYes)});
   ASSERT_TRUE(g.consistent);
   EXPECT_EQ(history(w.d, g), "<1,goTo(l1)>; <0,goTo(l1)>");
@@ -59,7 +60,7 @@ TEST(TieOrder, NoneBeforeAnExogenousAction) {
   ModelSpec spec;
   spec.goTo.p = 0;
   spec.slip_after_goTo = 0.5;
-  Diagnosis g = w.run(spec, {{{"l1", {"p1"}}}, {}, "", "l0"}, "goTo(l1); goTo(l2)",
+  Diagnosis g = w.run(spec, {{}, {"p1"}, "", "l0"}, "goTo(l1); goTo(l2)",
                       {Percept::isEEAt(w.d.lost(), kYes)}, 2);
   const Domain& d = w.d;
   EXPECT_EQ(history(d, g), "<0,goTo(l1)>; <0,goTo(l2)>; slip");

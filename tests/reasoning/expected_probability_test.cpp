@@ -20,9 +20,12 @@ class ExpectedProbabilityTest : public fixtures::ThreeByThree {
 TEST_F(ExpectedProbabilityTest, TheIdealOutcomeSkipsImpossibleSteps) {
   EXPECT_EQ(idealOutcome(d, s0, unstack),
             state(d, {{{"l1", {"p1"}}, {"l2", {"p2"}}}, {"p3"}, "", "l0"}));
-  // grasp(p1) is impossible (p2 is on it): no effect, and moveTo then too.
+  // goTo(p1) is impossible (p2 is on it): no effect, and grasp and moveTo then neither.
   Plan blocked = parsePlan(d, "goTo(p1); grasp(p1); moveTo(p1,l2)");
-  EXPECT_EQ(idealOutcome(d, s0, blocked), state(d, {{{"l1", {"p1", "p2"}}}, {"p3"}, "", "p1"}));
+  EXPECT_EQ(idealOutcome(d, s0, blocked), s0);
+  // grasp(p3) after goTo(p2) is impossible (the end effector is at p2).
+  Plan elsewhere = parsePlan(d, "goTo(p2); grasp(p3); moveTo(p3,l2)");
+  EXPECT_EQ(idealOutcome(d, s0, elsewhere), state(d, {{{"l1", {"p1", "p2"}}}, {"p3"}, "", "p2"}));
 }
 
 TEST_F(ExpectedProbabilityTest, TheDefaultGoalIsOnAndHoldingNotTheEndEffector) {

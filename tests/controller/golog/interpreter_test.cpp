@@ -13,18 +13,20 @@ using namespace testing;
 class GologDo : public ::testing::Test {
  protected:
   Domain d = world(2, 2);  // p1, p2, l1, l2 (and l0)
-  // s0: p1 on l1, p2 on l2. s1: p1 on l1, p2 on the ground, l2 free.
+  // s0: p1 on l1, p2 on l2. s1: p1 on l1, p2 on the ground, l2 free. s2:
+  // both on the ground, every place clear (goTo reaches only clear places).
   State s0 = towers(d, {{{"l1", {"p1"}}, {"l2", {"p2"}}}, {}, "", "l0"});
   State s1 = towers(d, {{{"l1", {"p1"}}}, {"p2"}, "", "l0"});
+  State s2 = towers(d, {{}, {"p1", "p2"}, "", "l0"});
 
   std::vector<std::string> traces(const std::string& body, const State& s, Limits limits = {}) {
     return texts(d, run(d, "proc main() " + body + " end", s, limits));
   }
-  // Do(main) from s0 with at most `depth` actions in a trace.
+  // Do(main) from s2 with at most `depth` actions in a trace.
   Traces upTo(int depth, const std::string& body) {
     Limits limits;
     limits.max_depth = depth;
-    return run(d, "proc main() " + body + " end", s0, limits);
+    return run(d, "proc main() " + body + " end", s2, limits);
   }
 };
 
@@ -42,23 +44,26 @@ TEST_F(GologDo, SequenceRunsInOrderAndNeedsEveryStepPossible) {
 TEST_F(GologDo, TestSeesTheStateOfItsPlace) {
   EXPECT_EQ(traces("?(on(p1, l1)); goTo(p1)", s0), plans(d, {"goTo(p1)"}));
   EXPECT_TRUE(traces("?(on(p1, l2)); goTo(p1)", s0).empty());
-  EXPECT_EQ(traces("goTo(p1); ?(eeAt(p1)); goTo(l1)", s0), plans(d, {"goTo(p1); goTo(l1)"}));
-  EXPECT_TRUE(traces("goTo(p1); ?(eeAt(l0)); goTo(l1)", s0).empty());
+  EXPECT_EQ(traces("goTo(p1); ?(eeAt(p1)); goTo(p2)", s0), plans(d, {"goTo(p1); goTo(p2)"}));
+  EXPECT_TRUE(traces("goTo(p1); ?(eeAt(l0)); goTo(p2)", s0).empty());
 }
 
 TEST_F(GologDo, ChoiceTakesEveryBranchInOrderAndMergesEqualTraces) {
-  EXPECT_EQ(traces("(goTo(p1) | goTo(l1) | goTo(p1))", s0), plans(d, {"goTo(p1)", "goTo(l1)"}));
-  EXPECT_EQ(traces("(goTo(p1); goTo(l1) | goTo(l2))", s0),
+  EXPECT_EQ(traces("(goTo(p1) | goTo(l1) | goTo(p1))", s2), plans(d, {"goTo(p1)", "goTo(l1)"}));
+  EXPECT_EQ(traces("(goTo(p1); goTo(l1) | goTo(l2))", s2),
             plans(d, {"goTo(p1); goTo(l1)", "goTo(l2)"}));
+  EXPECT_EQ(traces("(goTo(l1) | goTo(p1))", s0), plans(d, {"goTo(p1)"}));  // p1 is on l1
   EXPECT_EQ(traces("(goTo(p1); grasp(p2) | goTo(p2); grasp(p2))", s0),
             plans(d, {"goTo(p2); grasp(p2)"}));
 }
 
 TEST_F(GologDo, PiRangesOverEachSortInIdOrder) {
   EXPECT_EQ(traces("pi x in Payload: goTo(x)", s0), plans(d, {"goTo(p1)", "goTo(p2)"}));
-  EXPECT_EQ(traces("pi x in Land: goTo(x)", s0), plans(d, {"goTo(l1)", "goTo(l2)"}));
-  EXPECT_EQ(traces("pi x in Place: goTo(x)", s0),
+  EXPECT_EQ(traces("pi x in Land: goTo(x)", s2), plans(d, {"goTo(l1)", "goTo(l2)"}));
+  EXPECT_EQ(traces("pi x in Place: goTo(x)", s2),
             plans(d, {"goTo(p1)", "goTo(p2)", "goTo(l1)", "goTo(l2)", "goTo(l0)"}));
+  // Landmarks under a tower cannot be reached.
+  EXPECT_EQ(traces("pi x in Place: goTo(x)", s0), plans(d, {"goTo(p1)", "goTo(p2)", "goTo(l0)"}));
   EXPECT_EQ(traces("pi x in Land: ?(clear(x)); goTo(x)", s1), plans(d, {"goTo(l2)"}));
   EXPECT_EQ(
       traces("pi x in Payload, y in Land: ?(!on(x, y) & clear(y)); goTo(x); grasp(x); "
@@ -67,18 +72,18 @@ TEST_F(GologDo, PiRangesOverEachSortInIdOrder) {
       plans(d, {"goTo(p1); grasp(p1); moveTo(p1, l2)", "goTo(p2); grasp(p2); moveTo(p2, l2)"}));
   EXPECT_EQ(traces("pi x in Payload: ?(exists y in Land: on(x, y)); goTo(x)", s1),
             plans(d, {"goTo(p1)"}));
-  EXPECT_EQ(traces("pi x in Payload: goTo(l1)", s0), plans(d, {"goTo(l1)"}));
+  EXPECT_EQ(traces("pi x in Payload: goTo(l1)", s2), plans(d, {"goTo(l1)"}));
 }
 
 TEST_F(GologDo, IfTakesTheBranchItsConditionSays) {
-  EXPECT_EQ(traces("if holding(p1) then goTo(l1) else goTo(l2) end", s0), plans(d, {"goTo(l2)"}));
-  EXPECT_EQ(traces("if eeAt(l0) then goTo(p1) end; goTo(l1)", s0),
+  EXPECT_EQ(traces("if holding(p1) then goTo(l1) else goTo(l2) end", s2), plans(d, {"goTo(l2)"}));
+  EXPECT_EQ(traces("if eeAt(l0) then goTo(p1) end; goTo(l1)", s2),
             plans(d, {"goTo(p1); goTo(l1)"}));
-  EXPECT_EQ(traces("if eeAt(p2) then goTo(p1) end; goTo(l1)", s0), plans(d, {"goTo(l1)"}));
+  EXPECT_EQ(traces("if eeAt(p2) then goTo(p1) end; goTo(l1)", s2), plans(d, {"goTo(l1)"}));
 }
 
 TEST_F(GologDo, WhileIteratesUntilItsConditionFails) {
-  EXPECT_EQ(traces("while !eeAt(l1) do goTo(l1) end", s0), plans(d, {"goTo(l1)"}));
+  EXPECT_EQ(traces("while !eeAt(l1) do goTo(l1) end", s2), plans(d, {"goTo(l1)"}));
   Traces t = upTo(3, "while !eeAt(l2) do (goTo(l1) | goTo(l2)) end");
   EXPECT_EQ(texts(d, t),
             plans(d, {"goTo(l1); goTo(l1); goTo(l2)", "goTo(l1); goTo(l2)", "goTo(l2)"}));
@@ -108,11 +113,12 @@ TEST_F(GologDo, ProceduresTakeParameters) {
 }
 
 TEST_F(GologDo, RecursiveProcedures) {
-  // Down a tower to its landmark.
+  // Up a tower from its landmark to its top, the one place of it goTo reaches.
   State tall = towers(d, {{{"l1", {"p1", "p2"}}}, {}, "", "l0"});
-  const std::string down =
-      "proc goBottom(x) (?(land(x)); goTo(x) | pi y in Place: ?(on(x, y)); goBottom(y)) end\n";
-  EXPECT_EQ(texts(d, run(d, down + "proc main() goBottom(p2) end", tall)), plans(d, {"goTo(l1)"}));
+  const std::string up =
+      "proc goTop(x) (?(clear(x)); goTo(x) | pi y in Payload: ?(on(y, x)); goTop(y)) end\n";
+  EXPECT_EQ(texts(d, run(d, up + "proc main() goTop(l1) end", tall)), plans(d, {"goTo(p2)"}));
+  EXPECT_EQ(texts(d, run(d, up + "proc main() goTop(l2) end", tall)), plans(d, {"goTo(l2)"}));
   // Not tail recursive: a^n b^n needs the stack of continuations.
   Traces t = upTo(4, "(nil | goTo(l1); main(); goTo(l2))");
   EXPECT_EQ(texts(d, t),
@@ -176,18 +182,18 @@ TEST_F(BlocksWorld, TooShallowASearchSaysSo) {
 TEST_F(GologDo, MaxTracesIsReportedOnlyWhenThereAreMore) {
   Limits two;
   two.max_traces = 2;
-  Traces t = run(d, "proc main() pi x in Place: goTo(x) end", s0, two);
+  Traces t = run(d, "proc main() pi x in Place: goTo(x) end", s2, two);
   EXPECT_EQ(t.traces.size(), 2u);
   EXPECT_TRUE(t.bounded.traces);
   Limits five;
   five.max_traces = 5;
-  Traces all = run(d, "proc main() pi x in Place: goTo(x) end", s0, five);
+  Traces all = run(d, "proc main() pi x in Place: goTo(x) end", s2, five);
   EXPECT_EQ(all.traces.size(), 5u);
   EXPECT_FALSE(all.bounded.any());
 }
 
 TEST_F(GologDo, RecursionWithoutActionsHitsTheCallBound) {
-  Traces t = run(d, "proc spin() (?(true); spin() | nil) end proc main() spin(); goTo(l1) end", s0);
+  Traces t = run(d, "proc spin() (?(true); spin() | nil) end proc main() spin(); goTo(l1) end", s2);
   EXPECT_EQ(texts(d, t), plans(d, {"goTo(l1)"}));
   EXPECT_TRUE(t.bounded.calls);
   EXPECT_EQ(t.bounded.describe(), "max_calls");
@@ -205,11 +211,11 @@ TEST_F(GologDo, TheDeepestSearchRunsAndADeeperOneIsBadInput) {
 
 TEST_F(GologDo, FindPathFiltersActionsInTheirState) {
   FindPath no_l1 = [&](const State&, const Action& a) { return a.x != id(d, "l1"); };
-  EXPECT_EQ(texts(d, run(d, "proc main() pi x in Place: goTo(x) end", s0, {}, {}, no_l1)),
+  EXPECT_EQ(texts(d, run(d, "proc main() pi x in Place: goTo(x) end", s2, {}, {}, no_l1)),
             plans(d, {"goTo(p1)", "goTo(p2)", "goTo(l2)", "goTo(l0)"}));
   FindPath not_from_p1 = [&](const State& s, const Action&) { return s.ee() != id(d, "p1"); };
   EXPECT_EQ(
-      texts(d, run(d, "proc main() (goTo(p1); goTo(l1) | goTo(l2)) end", s0, {}, {}, not_from_p1)),
+      texts(d, run(d, "proc main() (goTo(p1); goTo(l1) | goTo(l2)) end", s2, {}, {}, not_from_p1)),
       plans(d, {"goTo(l2)"}));
 }
 
