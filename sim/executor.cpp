@@ -1,8 +1,10 @@
 #include "sim/executor.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace pegaso::sim {
 
@@ -27,6 +29,15 @@ void reference(const ArmMotion& m, double t, std::array<double, kArmJoints>& q,
   }
 }
 
+// The reference's acceleration at t: a central difference over h.
+void curvature(const ArmMotion& m, double t, double h, std::array<double, kArmJoints>& qdd) {
+  std::array<double, kArmJoints> before, at, after, slope;
+  reference(m, t - h, before, slope);
+  reference(m, t, at, slope);
+  reference(m, t + h, after, slope);
+  for (int j = 0; j < kArmJoints; ++j) qdd[j] = (after[j] - 2 * at[j] + before[j]) / (h * h);
+}
+
 }  // namespace
 
 TrackingResult track(World& w, const ArmMotion& m, const TrackingOptions& o) {
@@ -37,16 +48,26 @@ TrackingResult track(World& w, const ArmMotion& m, const TrackingOptions& o) {
       throw std::invalid_argument("track: a waypoint needs seven joint values");
   const mjModel* mm = w.model();
   const ModelIndex& ix = w.index();
-  std::array<double, kArmJoints> lead;  // damping / kp per joint
-  for (int j = 0; j < kArmJoints; ++j)
-    lead[j] = mm->dof_damping[ix.arm_dof[j]] / mm->actuator_gainprm[mjNGAIN * ix.arm_actuator[j]];
-  const double dt = mm->opt.timestep;
+  std::array<double, kArmJoints> lead, gain;  // damping / kp, and 1 / kp, per joint
+  for (int j = 0; j < kArmJoints; ++j) {
+    gain[j] = 1 / mm->actuator_gainprm[mjNGAIN * ix.arm_actuator[j]];
+    lead[j] = mm->dof_damping[ix.arm_dof[j]] * gain[j];
+  }
+  const double dt = mm->opt.timestep, period = o.control_period * dt;
   TrackingResult r;
-  std::array<double, kArmJoints> q, dq, ctrl;
-  // Along the motion.
-  for (double t = 0; t < m.t.back(); t += o.control_period * dt) {
-    reference(m, t + 0.5 * o.control_period * dt, q, dq);
-    for (int j = 0; j < kArmJoints; ++j) ctrl[j] = q[j] + lead[j] * dq[j];
+  std::array<double, kArmJoints> q, dq, qdd, ctrl;
+  std::vector<mjtNum> acc(mm->nv, 0.0), force(mm->nv, 0.0);
+  // Along the motion: ctrl = q + (damping dq + M qdd) / kp, the torque the
+  // reference needs (gravity is compensated by the world), with M the
+  // joint-space inertia of the arm as the last step left it.
+  for (double t = 0; t < m.t.back(); t += period) {
+    const double mid = t + 0.5 * period;
+    reference(m, mid, q, dq);
+    curvature(m, mid, period, qdd);
+    for (int j = 0; j < kArmJoints; ++j) acc[ix.arm_dof[j]] = qdd[j];
+    mj_mulM(mm, w.data(), force.data(), acc.data());
+    for (int j = 0; j < kArmJoints; ++j)
+      ctrl[j] = q[j] + lead[j] * dq[j] + gain[j] * force[ix.arm_dof[j]];
     w.setArmTarget(ctrl);
     w.advance(o.control_period);  // only joint values are read until the end
     r.steps += o.control_period;

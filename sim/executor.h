@@ -40,7 +40,10 @@ struct TrackingResult {
 };
 
 // Tracks m from the arm's current state (the motion should start there):
-// ctrl = q_ref + (damping / kp) dq_ref, the feed-forward of assets/arm.xml.
+// ctrl = q_ref + (damping dq_ref + M ddq_ref) / kp, the feed-forward of
+// assets/arm.xml with the arm's inertia M, so the arm stays within a few
+// millimetres of its planned path (the planner's clearance,
+// controller/planner/collision.h, is room for that).
 TrackingResult track(World& w, const ArmMotion& m, const TrackingOptions& o = {});
 
 // Steps with the arm holding its current target for `seconds`.

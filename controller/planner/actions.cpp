@@ -52,8 +52,11 @@ std::optional<ActionPath> Planner::findPath(const Action& a, const State& s,
   switch (a.type) {
     case ActionType::kGoTo:
       return goToPath(a.x, scene, why);
-    case ActionType::kGrasp:
-      return graspPath(a.x, scene, why);
+    case ActionType::kGrasp: {
+      // The payload x rests on is near the gripper by design.
+      const PlaceId below = s.support(a.x);
+      return graspPath(a.x, domain_.isPayload(below) ? payload_body_[below] : -1, scene, why);
+    }
     case ActionType::kMoveTo:
       return moveToPath(a.x, a.y, scene, why);
   }
@@ -87,7 +90,8 @@ std::optional<ActionPath> Planner::goToPath(PlaceId y, const PlanningScene& scen
   return none(why, NoPath::kCollision);
 }
 
-std::optional<ActionPath> Planner::graspPath(int x, const PlanningScene& scene, NoPath* why) {
+std::optional<ActionPath> Planner::graspPath(int x, int support_body, const PlanningScene& scene,
+                                             NoPath* why) {
   const Eigen::VectorXd q0 = armOf(scene.qpos);
   const double yaw = yawOf(toolPose(q0).R);
   const Eigen::Vector3d centre = payloadPose(x, scene).p;
@@ -105,8 +109,11 @@ std::optional<ActionPath> Planner::graspPath(int x, const PlanningScene& scene, 
   Pose body = payloadPose(x, scene);
   Pose offset{tool.R.transpose() * (body.p - tool.p), tool.R.transpose() * body.R};
   const int b = payload_body_[x];
-  MotionSpec down{{q0, *contact}, {scene.qpos.data(), -1, {}, b}, sim::GripperAction::kEngage, x};
-  MotionSpec up{{*contact, *lifted}, {scene.qpos.data(), b, offset, -1}, sim::GripperAction::kKeep};
+  MotionSpec down{
+      {q0, *contact}, {scene.qpos.data(), -1, {}, b, support_body}, sim::GripperAction::kEngage, x};
+  MotionSpec up{{*contact, *lifted},
+                {scene.qpos.data(), b, offset, -1, support_body},
+                sim::GripperAction::kKeep};
   if (auto path = check({down, up}, iterations)) return path;
   return none(why, NoPath::kCollision);
 }
@@ -150,8 +157,10 @@ std::optional<ActionPath> Planner::moveToPath(int x, PlaceId y, const PlanningSc
   placed[adr + 3] = quat.w(), placed[adr + 4] = quat.x(), placed[adr + 5] = quat.y(),
                placed[adr + 6] = quat.z();
   const int b = payload_body_[x];
-  const CollisionScene carry{scene.qpos.data(), b, scene.held_offset, -1};
-  const CollisionScene after{placed.data(), -1, {}, b};
+  // y is near the held payload by design as it comes down, and under it as the arm leaves.
+  const int onto = domain_.isPayload(y) ? payload_body_[y] : -1;
+  const CollisionScene carry{scene.qpos.data(), b, scene.held_offset, -1, onto};
+  const CollisionScene after{placed.data(), -1, {}, b, onto};
   bool reached = false;
   for (double extra : {0.0, 0.1}) {
     auto keys = transit(q0, tip, yaw, std::max(clear, tip.z()) + extra, &iterations);

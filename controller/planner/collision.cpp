@@ -56,7 +56,9 @@ CollisionModel::CollisionModel(const ArmModel& arm, CollisionOptions options)
     bool payload = payload_body[b];
     auto shape = fclShape(g, payload ? -o_.payload_shrink : 0.0);
     if (!shape) continue;
-    Geom geom{g.id, b, std::make_unique<fcl::CollisionObjectd>(shape)};
+    Geom geom{g.id, b, std::make_unique<fcl::CollisionObjectd>(shape), nullptr};
+    if (payload && o_.clearance > 0)
+      geom.grown = std::make_unique<fcl::CollisionObjectd>(fclShape(g, o_.clearance));
     (payload ? payload_ : moving_body_[b] ? arm_ : static_).push_back(std::move(geom));
   }
   // Pairs checked: arm geoms on bodies neither equal nor parent and child,
@@ -109,14 +111,28 @@ void CollisionModel::placeFromData(Geom& g) {
 void CollisionModel::placePayload(Geom& g, const Pose& body) {
   const sim::LocalPose& local = geoms_[g.id].local;
   Eigen::Map<const Eigen::Vector3d> p(local.pos.data());
-  place(g, body.p + body.R * p, body.R * quatToMatrix(local.quat.data()));
+  const Eigen::Vector3d at = body.p + body.R * p;
+  const Eigen::Matrix3d R = body.R * quatToMatrix(local.quat.data());
+  place(g, at, R);
+  if (g.grown) {
+    g.grown->setTransform(R, at);
+    g.grown->computeAABB();
+  }
+}
+
+bool CollisionModel::hit(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b) {
+  if (!a->getAABB().overlap(b->getAABB())) return false;
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  return fcl::collide(a, b, request, result) > 0;
 }
 
 bool CollisionModel::hit(const Geom& a, const Geom& b) {
-  if (!a.object->getAABB().overlap(b.object->getAABB())) return false;
-  fcl::CollisionRequestd request;
-  fcl::CollisionResultd result;
-  return fcl::collide(a.object.get(), b.object.get(), request, result) > 0;
+  return hit(a.object.get(), b.object.get());
+}
+
+bool CollisionModel::hitPayload(const Geom& a, const Geom& p, bool involved) {
+  return hit(a.object.get(), involved || !p.grown ? p.object.get() : p.grown.get());
 }
 
 bool CollisionModel::selfCollides(const Eigen::VectorXd& q) {
@@ -160,11 +176,16 @@ bool CollisionModel::collides(const Eigen::VectorXd& q, const CollisionScene& sc
   const int tool_body = model_.toolBody();
   for (auto& [i, j] : static_pairs_)
     if (hit(arm_[i], static_[j])) return true;
+  // Payloads the motion is meant to be near are checked as they are; every
+  // other one with the clearance.
+  auto involved = [&scene](const Geom& p) {
+    return p.body == scene.held_body || p.body == scene.touch_body || p.body == scene.near_body;
+  };
   for (auto& a : arm_) {
     for (auto& p : payload_) {
       bool attached = p.body == scene.held_body && a.body == tool_body;
       bool touching = p.body == scene.touch_body && a.body == tool_body;
-      if (!attached && !touching && hit(a, p)) return true;
+      if (!attached && !touching && hitPayload(a, p, involved(p))) return true;
     }
   }
   for (auto& [i, j] : self_pairs_)
@@ -175,7 +196,7 @@ bool CollisionModel::collides(const Eigen::VectorXd& q, const CollisionScene& sc
       for (auto& s : static_)
         if (hit(h, s)) return true;
       for (auto& p : payload_)
-        if (p.body != scene.held_body && hit(h, p)) return true;
+        if (p.body != scene.held_body && hitPayload(h, p, involved(p))) return true;
     }
   }
   return false;

@@ -1,7 +1,8 @@
 // Collision checks of arm configurations with FCL, on shapes taken one to
 // one from the MuJoCo model's geoms: the arm against the static scene (the
 // pallet and the arm's base), the payloads, a held payload that moves with
-// the gripper, and itself.
+// the gripper, and itself. The arm and a held payload keep a clearance from
+// every payload the motion has no business near (docs/design.md, "Motions").
 #pragma once
 
 #include <fcl/fcl.h>
@@ -23,12 +24,21 @@ struct CollisionScene {
   Pose held_offset;
   // A payload body the gripper may touch (the one being grasped or released), or -1.
   int touch_body = -1;
+  // A payload body the motion comes close to by design without touching it
+  // (the support a grasped payload is lifted from, the payload a held one is
+  // put on), or -1: checked without the clearance, as touch_body and the
+  // held payload are.
+  int near_body = -1;
 };
 
 struct CollisionOptions {
   // Payload shapes are shrunk by this much on every side, so that payloads
   // resting on one another or on the pallet do not count as colliding.
   double payload_shrink = 0.0015;
+  // Every other payload is grown by this much on every side (m): the arm
+  // and a held payload keep at least this far from it, room for how far the
+  // tracked arm strays from its planned path (sim/executor.h).
+  double clearance = 0.02;
   // Arm configurations (ArmModel order) whose contacts between arm geoms
   // are part of the arm's design (a folded wrist): those pairs are never
   // checked. The model's qpos0 always counts.
@@ -58,12 +68,18 @@ class CollisionModel {
     int id = -1;    // MuJoCo geom
     int body = -1;  // its body
     std::unique_ptr<fcl::CollisionObjectd> object;
+    // A payload's shape grown by the clearance (null for other geoms, or no clearance).
+    std::unique_ptr<fcl::CollisionObjectd> grown;
   };
   void place(Geom& g, const Eigen::Vector3d& p, const Eigen::Matrix3d& R);
   void placeFromData(Geom& g);
   void placePayload(Geom& g, const Pose& body_pose);
   void kinematics(const Eigen::VectorXd& q, const double* qpos);
   static bool hit(const Geom& a, const Geom& b);
+  static bool hit(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b);
+  // a against payload p: the plain shape when p is involved in the motion,
+  // else the grown one.
+  static bool hitPayload(const Geom& a, const Geom& p, bool involved);
 
   const ArmModel& model_;
   CollisionOptions o_;

@@ -130,7 +130,9 @@ class Planner {
   // The motions when every one is collision-free, else nullopt.
   std::optional<ActionPath> check(const std::vector<MotionSpec>& motions, int ik_iterations);
   std::optional<ActionPath> goToPath(PlaceId y, const PlanningScene& scene, NoPath* why);
-  std::optional<ActionPath> graspPath(int x, const PlanningScene& scene, NoPath* why);
+  // support_body: the payload x rests on, or -1.
+  std::optional<ActionPath> graspPath(int x, int support_body, const PlanningScene& scene,
+                                      NoPath* why);
   std::optional<ActionPath> moveToPath(int x, PlaceId y, const PlanningScene& scene, NoPath* why);
   // The held payload's pose in the tool site's frame.
   Pose heldInSite(const PlanningScene& scene) const;
