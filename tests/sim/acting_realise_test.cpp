@@ -155,6 +155,47 @@ TEST_F(RealiseTest, ForcedFailureChangesNothing) {
   for (int i = 0; i < w_->model()->nq; ++i) EXPECT_EQ(w_->data()->qpos[i], before[i]) << i;
 }
 
+// goTo(y) needs y clear (docs/theory.md, "Control actions"). After a failed
+// grasp of p3, which stays on p2, goTo(p2) cannot reach p2: the injector,
+// on the state read from physics, makes it a forced failure, nothing moves,
+// and the end effector is still at p3, as the theory says.
+TEST_F(RealiseTest, GoToAPayloadUnderAnotherIsAForcedFailureThatMovesNothing) {
+  realise("goTo(p3)", true);
+  realise("grasp(p3)", false);
+  const State now = w_->trueState();
+  ASSERT_TRUE(now.on(id("p3"), id("p2")));
+  const auto outcomes = FailureModel::fromSpec(w_->domain(), s_.injected())
+                            .outcomes(w_->domain(), now, act("goTo(p2)"));
+  ASSERT_EQ(outcomes.size(), 1u);
+  EXPECT_TRUE(outcomes[0].forced);
+  std::vector<double> before(w_->data()->qpos, w_->data()->qpos + w_->model()->nq);
+  const sim::Vec3 tip = w_->eePosition();
+  ActionReport r = actor_->execute(act("goTo(p2)"));  // sampled by the injector
+  EXPECT_FALSE(r.outcome.success);
+  EXPECT_TRUE(r.outcome.forced);
+  EXPECT_EQ(r.outcome.exogenous.type, ExogenousType::kNone);
+  EXPECT_EQ(toString(w_->domain(), actor_->history().back()), "<0,goTo(p2)>");
+  EXPECT_EQ(r.physics_steps, 0);
+  for (int i = 0; i < w_->model()->nq; ++i) EXPECT_EQ(w_->data()->qpos[i], before[i]) << i;
+  EXPECT_EQ(w_->eePosition(), tip);
+  EXPECT_FALSE(r.mismatch()) << "expected " << r.expected.toString(w_->domain()) << "\n physical "
+                             << r.physical.toString(w_->domain());
+  EXPECT_EQ(r.physical.ee(), id("p3"));
+  EXPECT_EQ(r.expected, now);
+  EXPECT_TRUE(actor_->mismatches().empty());
+}
+
+// A landmark with a tower on it cannot be reached either.
+TEST_F(RealiseTest, GoToALandmarkUnderATowerIsAForcedFailureThatMovesNothing) {
+  const sim::Vec3 tip = w_->eePosition();
+  ActionReport r = actor_->execute(act("goTo(l2)"));  // l2: p4, p5, p6
+  EXPECT_TRUE(r.outcome.forced);
+  EXPECT_EQ(r.physics_steps, 0);
+  EXPECT_EQ(w_->eePosition(), tip);
+  EXPECT_FALSE(r.mismatch());
+  EXPECT_EQ(r.physical.ee(), w_->domain().l0());
+}
+
 TEST_F(RealiseTest, FallOfAPayloadHeldAtNoPlace) {
   // A payload dropped while held at no place: it comes to rest on free ground.
   realise("goTo(p6)", true);
