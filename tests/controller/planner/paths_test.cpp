@@ -59,13 +59,20 @@ TEST_F(PathsTest, NotPossibleMeansNoPath) {
 
 TEST_F(PathsTest, ALandmarkUnderATowerHasNoPath) {
   const State s = w_->trueState();
-  NoPath why = NoPath::kNotPossible;
-  // goTo(l1) is possible (nothing is held) but its pose is inside the tower on l1.
-  EXPECT_TRUE(poss(w_->domain(), s, act("goTo(l1)")));
+  NoPath why = NoPath::kCollision;
+  // goTo(l1) is not possible: a tower stands on l1 (docs/theory.md, "Control actions").
+  EXPECT_FALSE(poss(w_->domain(), s, act("goTo(l1)")));
   EXPECT_FALSE(planner_->findPath(act("goTo(l1)"), s, planningScene(*w_), &why));
-  EXPECT_EQ(why, NoPath::kCollision);
+  EXPECT_EQ(why, NoPath::kNotPossible);
   EXPECT_FALSE(planner_->possG(act("goTo(l1)"), s));
   EXPECT_TRUE(planner_->possG(act("goTo(l3)"), s));
+  // Believed clear (its tower on the ground), it is possible, but in the
+  // scene its pose is inside the tower on l1.
+  State believed = s;
+  for (const char* x : {"p1", "p2", "p3"}) believed.setOn(id(x), w_->domain().ground());
+  ASSERT_TRUE(poss(w_->domain(), believed, act("goTo(l1)")));
+  EXPECT_FALSE(planner_->findPath(act("goTo(l1)"), believed, planningScene(*w_), &why));
+  EXPECT_EQ(why, NoPath::kCollision);
 }
 
 TEST_F(PathsTest, GoToStartsHereEndsAtThePlaceAndIsFree) {
