@@ -2,7 +2,8 @@
 // payload that no step of plan[t..] names (goTo, grasp, moveTo, as x or y)
 // and that no known percept places (isOn about it or onto it, isClear of
 // it) can never move again, and nothing below depends on which one it is:
-// poss, the outcome lists (fall and shift concern the acted payload, shift
+// poss (Clear of the place of a goTo or moveTo, and of a grasped payload),
+// the outcome lists (fall and shift concern the acted payload, shift
 // ranges over clear landmarks) and the percepts only see that some payload
 // is there. The held payload and the end effector's place stay named (the
 // gripper and the arm refer to them). States that differ only by a
