@@ -1,0 +1,163 @@
+#include "bench/report_html.h"
+
+#include <cstdio>
+#include <sstream>
+#include <vector>
+
+#include "bench/report_html_parts.h"
+
+namespace pegaso::report {
+namespace {
+
+using html::esc;
+using html::fixed;
+using nlohmann::json;
+
+std::string secondsText(const json& s) {
+  std::ostringstream o;
+  o << fixed(s["total"].get<double>(), 1) << " s (";
+  const char* stages[] = {"physics", "planning", "render", "vision", "reasoning"};
+  for (int i = 0; i < 5; ++i)
+    o << (i ? ", " : "") << stages[i] << " " << fixed(s[stages[i]].get<double>(), 1);
+  return o.str() + ")";
+}
+
+std::string countText(int k, int n) {
+  return std::to_string(k) + " of " + std::to_string(n) + (k == n ? "" : " (wrong ones marked)");
+}
+
+void summary(std::ostream& o, const json& r) {
+  const json& a = r["accuracy"];
+  const int n = a["tasks"].get<int>();
+  const bool stop_ok = r["stop_reason"] == "goal";
+  o << "<header>\n<h1>pegaso run: " << esc(r["scenario"]) << "</h1>\n"
+    << "<table class=\"summary\" id=\"summary\">\n"
+    << html::row("scenario",
+                 esc(r["scenario"]) + " <span class=\"muted\">" + esc(r["file"]) + "</span>")
+    << html::row("seed", esc(r["seed"])) << html::row("world", esc(r["world"]))
+    << html::row("goal", "<code>" + esc(r["goal"]) + "</code>")
+    << html::row("goal reached", html::badge(r["goal_reached"].get<bool>(), "yes", "no") +
+                                     " believed; " +
+                                     html::badge(r["goal_true"].get<bool>(), "holds", "fails") +
+                                     " in the true state")
+    << html::row("stop reason", html::badge(stop_ok, esc(r["stop_reason"]), esc(r["stop_reason"])) +
+                                    " " + esc(r["stop_detail"]))
+    << html::row("tasks", std::to_string(n))
+    << html::row("history diagnosed", countText(a["history_correct"].get<int>(), n))
+    << html::row("believed state true", countText(a["state_correct"].get<int>(), n))
+    << html::row("time", secondsText(r["seconds"])) << "</table>\n</header>\n";
+}
+
+void timeline(std::ostream& o, const json& r) {
+  o << "<nav>\n<h2>Timeline</h2>\n<ol class=\"timeline\">\n";
+  for (const json& t : r["tasks"]) {
+    const std::string id = std::to_string(t["index"].get<int>());
+    o << "<li><a href=\"#task-" << id << "\">" << esc(t["task"]) << "</a> <code>"
+      << esc(html::joined(t["trace"], "; ")) << "</code> EP " << fixed(t["ep"].get<double>(), 4)
+      << " " << html::badge(t["history_correct"].get<bool>(), "diagnosed", "misdiagnosed") << " "
+      << html::badge(t["state_correct"].get<bool>(), "state right", "state wrong") << "</li>\n";
+  }
+  o << "</ol>\n<p class=\"stop\">stopped: <b>" << esc(r["stop_reason"]) << "</b> — "
+    << esc(r["stop_detail"]) << "</p>\n</nav>\n";
+}
+
+void diagnosisLine(std::ostream& o, const json& t) {
+  const json& g = t["diagnosis"];
+  o << "<p class=\"diagnosis\">";
+  if (g["consistent"].get<bool>())
+    o << "diagnosis: explained, probability " << html::number(g["probability"].get<double>())
+      << ", posterior " << html::number(g["posterior"].get<double>()) << "; state posterior "
+      << html::number(g["state_posterior"].get<double>());
+  else
+    o << "diagnosis: <b>unexplained</b>: no history of the trace leads to what was observed";
+  o << "; belief from: <b>" << esc(t["belief_source"]) << "</b>; observation "
+    << (t["observed_state"].is_null() ? "fixes no state" : "fixes the state") << "</p>\n";
+  if (g["alternatives"].empty()) return;
+  o << "<ol class=\"alternatives\">\n";
+  for (const json& a : g["alternatives"])
+    o << "<li>alternative <code>" << esc(html::joined(a["history"], " ")) << "</code> probability "
+      << html::number(a["probability"].get<double>()) << ", posterior "
+      << html::number(a["posterior"].get<double>())
+      << (a["history"] == t["true_history"] ? " <span class=\"badge ok\">the true history</span>"
+                                            : "")
+      << "</li>\n";
+  o << "</ol>\n";
+}
+
+void taskSection(std::ostream& o, const json& t) {
+  const int index = t["index"].get<int>();
+  o << "<section class=\"task\" id=\"task-" << index << "\" data-index=\"" << index
+    << "\" data-task=\"" << esc(t["task"]) << "\">\n<h2>Task " << index + 1 << ": "
+    << esc(t["task"]) << " <span class=\"muted\">EP " << fixed(t["ep"].get<double>(), 4)
+    << ", progress " << fixed(t["progress"].get<double>(), 4) << "</span> "
+    << html::badge(t["history_correct"].get<bool>(), "history diagnosed", "history misdiagnosed")
+    << " " << html::badge(t["state_correct"].get<bool>(), "state right", "state wrong")
+    << "</h2>\n<p class=\"trace\">trace: <code>" << esc(html::joined(t["trace"], "; "))
+    << "</code></p>\n";
+  html::instances(o, t);
+  html::frames(o, t["frames"]);
+  diagnosisLine(o, t);
+  o << "<div class=\"compare\">\n";
+  html::histories(o, t["true_history"], t["diagnosis"]["history"], "true history",
+                  "diagnosed history");
+  html::states(o, t["believed_state"], t["true_state"]);
+  o << "</div>\n";
+  html::mismatches(o, t["mismatches"]);
+  o << "<p class=\"muted\">" << secondsText(t["seconds"]) << "</p>\n</section>\n";
+}
+
+void runSection(std::ostream& o, const json& r) {
+  o << "<section class=\"run\" id=\"run\">\n<h2>The whole run</h2>\n";
+  if (!r["fault"].is_null())
+    o << "<p class=\"fault\">the world faulted: " << esc(r["fault"]) << "</p>\n";
+  if (!r["refused"].empty()) {
+    o << "<h3>Refused instances (EP below min_safety " << fixed(r["min_safety"].get<double>(), 4)
+      << ")</h3>\n";
+    html::instanceTable(o, json::array(), json::array(), r["refused"]);
+  }
+  o << "<h3>True history</h3>\n<ol class=\"run-history\">\n";
+  for (const json& t : r["tasks"])
+    o << "<li>" << esc(t["task"]) << ": " << html::steps(t["true_history"]) << "</li>\n";
+  if (!r["unfinished_history"].empty())
+    o << "<li>unfinished: " << html::steps(r["unfinished_history"]) << "</li>\n";
+  o << "</ol>\n<h3>Final state</h3>\n";
+  html::states(o, r["final_believed_state"], r["final_true_state"]);
+  html::mismatches(o, r["mismatches"]);
+  o << "</section>\n";
+}
+
+}  // namespace
+
+std::string escapeHtml(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    const char* ref = c == '&'    ? "&amp;"
+                      : c == '<'  ? "&lt;"
+                      : c == '>'  ? "&gt;"
+                      : c == '"'  ? "&quot;"
+                      : c == '\'' ? "&#39;"
+                                  : nullptr;
+    if (ref)
+      out += ref;
+    else
+      out += c;
+  }
+  return out;
+}
+
+std::string reportHtml(const json& r) {
+  std::ostringstream o;
+  o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>pegaso run: "
+    << esc(r["scenario"]) << " (seed " << esc(r["seed"]) << ")</title>\n<style>\n"
+    << html::kStyle << "</style>\n</head>\n<body>\n";
+  summary(o, r);
+  timeline(o, r);
+  o << "<main>\n";
+  for (const json& t : r["tasks"]) taskSection(o, t);
+  runSection(o, r);
+  o << "</main>\n</body>\n</html>\n";
+  return o.str();
+}
+
+}  // namespace pegaso::report

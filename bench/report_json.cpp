@@ -1,0 +1,189 @@
+#include "bench/report_json.h"
+
+#include <cstdio>
+
+#include "bench/scenario/state_json.h"
+
+namespace pegaso::report {
+namespace {
+
+using controller::StageSeconds;
+using nlohmann::json;
+
+json planJson(const Domain& d, const Plan& p) {
+  json j = json::array();
+  for (const Action& a : p) j.push_back(toString(d, a));
+  return j;
+}
+
+json instancesJson(const Domain& d, const std::vector<TaskInstance>& instances) {
+  json j = json::array();
+  for (const TaskInstance& i : instances)
+    j.push_back({{"task", i.task},
+                 {"trace", planJson(d, i.trace)},
+                 {"ep", i.ep},
+                 {"progress", i.progress},
+                 {"safe", i.safe}});
+  return j;
+}
+
+StageSeconds since(const StageSeconds& now, const StageSeconds& before) {
+  StageSeconds s;
+  s.physics = now.physics - before.physics;
+  s.planning = now.planning - before.planning;
+  s.render = now.render - before.render;
+  s.vision = now.vision - before.vision;
+  s.reasoning = now.reasoning - before.reasoning;
+  return s;
+}
+
+json secondsJson(const StageSeconds& s) {
+  return {{"physics", s.physics}, {"planning", s.planning},   {"render", s.render},
+          {"vision", s.vision},   {"reasoning", s.reasoning}, {"total", s.total()}};
+}
+
+// The mismatches of `all` from index `from` on.
+json mismatchesJson(const std::vector<controller::Mismatch>& all, size_t from) {
+  json j = json::array();
+  for (size_t i = from; i < all.size(); ++i)
+    j.push_back(
+        {{"action", all[i].action}, {"payloads", all[i].payloads}, {"message", all[i].message}});
+  return j;
+}
+
+// The steps of `history` from index `from` on.
+Event stepsFrom(const Event& history, size_t from) {
+  return from < history.size() ? Event(history.begin() + static_cast<long>(from), history.end())
+                               : Event{};
+}
+
+json diagnosisJson(const Domain& d, const Diagnosis& g) {
+  if (!g.consistent)
+    return {{"consistent", false},
+            {"history", nullptr},
+            {"probability", nullptr},
+            {"posterior", nullptr},
+            {"state", g.perceived ? toJson(d, *g.perceived) : json(nullptr)},
+            {"state_posterior", nullptr},
+            {"alternatives", json::array()}};
+  json alternatives = json::array();
+  for (const Explanation& a : g.alternatives)
+    alternatives.push_back({{"history", toStrings(d, a.event)},
+                            {"probability", a.probability},
+                            {"posterior", a.posterior}});
+  return {{"consistent", true},
+          {"history", toStrings(d, g.best.event)},
+          {"probability", g.best.probability},
+          {"posterior", g.best.posterior},
+          {"state", toJson(d, g.state)},
+          {"state_posterior", g.state_posterior},
+          {"alternatives", alternatives}};
+}
+
+json framesJson(const std::vector<CameraFrames>& frames, bool physics) {
+  if (!physics) return nullptr;
+  json j = json::object();
+  for (const CameraFrames& f : frames) j[f.camera] = {{"raw", f.raw}, {"annotated", f.annotated}};
+  return j;
+}
+
+json taskJson(const Domain& d, const RunRecord& r, size_t i) {
+  const controller::TaskRecord& t = r.result.tasks[i];
+  const controller::Truth& before = i == 0 ? r.start : r.after[i - 1].truth;
+  const controller::Truth& now = r.after[i].truth;
+  const Event truth = stepsFrom(now.history, before.history.size());
+  StageSeconds seconds = since(now.seconds, before.seconds);
+  seconds.reasoning += t.reasoning_seconds;
+  return {{"index", t.index},
+          {"task", t.chosen.task},
+          {"trace", planJson(d, t.chosen.trace)},
+          {"ep", t.chosen.ep},
+          {"progress", t.chosen.progress},
+          {"beaten", instancesJson(d, t.beaten)},
+          {"refused", instancesJson(d, t.refused)},
+          {"believed_before", toJson(d, t.believed_before)},
+          {"true_history", toStrings(d, truth)},
+          {"observed_state", t.observation.state ? toJson(d, *t.observation.state) : json(nullptr)},
+          {"diagnosis", diagnosisJson(d, t.diagnosis)},
+          {"belief_source", controller::beliefSourceName(t.belief_source)},
+          {"believed_state", toJson(d, t.believed_after)},
+          {"true_state", toJson(d, now.state)},
+          {"history_correct", t.diagnosis.consistent && t.diagnosis.best.event == truth},
+          {"state_correct", t.believed_after == now.state},
+          {"mismatches", mismatchesJson(now.mismatches, before.mismatches.size())},
+          {"frames", framesJson(r.after[i].frames, r.world == "physics")},
+          {"seconds", secondsJson(seconds)}};
+}
+
+std::string fixed(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4f", v);
+  return buf;
+}
+
+}  // namespace
+
+std::string stopDetail(const ScenarioFile& s, const Domain& d, const controller::RunResult& r) {
+  switch (r.stop) {
+    case controller::StopReason::kGoal:
+      return "the believed state satisfies the goal";
+    case controller::StopReason::kNoTask:
+      return "no task of the library is executable in the believed state";
+    case controller::StopReason::kNoSafeTask: {
+      std::string text =
+          "every executable instance is below min_safety " + fixed(s.controller.min_safety);
+      if (!r.refused.empty())
+        text += "; the best, " + r.refused.front().task + " (" +
+                toString(d, r.refused.front().trace) + "), has EP " + fixed(r.refused.front().ep);
+      return text;
+    }
+    case controller::StopReason::kMaxTasks:
+      return "max_tasks (" + std::to_string(s.controller.max_tasks) + ") tasks ran";
+    case controller::StopReason::kSimFault:
+      return "the world faulted: " + r.fault;
+  }
+  return "";
+}
+
+json reportJson(const ScenarioFile& s, const Domain& d, const golog::Goal& goal,
+                const RunRecord& r) {
+  json tasks = json::array();
+  int history_ok = 0, state_ok = 0;
+  for (size_t i = 0; i < r.result.tasks.size(); ++i) {
+    tasks.push_back(taskJson(d, r, i));
+    history_ok += tasks.back()["history_correct"].get<bool>();
+    state_ok += tasks.back()["state_correct"].get<bool>();
+  }
+  // A fault ends a task midway: its steps so far follow the last whole task's.
+  const Event& last = r.after.empty() ? r.start.history : r.after.back().truth.history;
+  StageSeconds seconds = since(r.final.seconds, r.start.seconds);
+  seconds.reasoning += r.result.reasoning_seconds;
+  return {{"scenario", s.name},
+          {"file", s.file},
+          {"seed", r.seed},
+          {"world", r.world},
+          {"goal", goal.text(d)},
+          {"goal_reached", r.result.stop == controller::StopReason::kGoal},
+          {"goal_true", goal.holds(r.final.state)},
+          {"stop_reason", controller::stopReasonName(r.result.stop)},
+          {"stop_detail", stopDetail(s, d, r.result)},
+          {"fault", r.result.stop == controller::StopReason::kSimFault ? json(r.result.fault)
+                                                                       : json(nullptr)},
+          {"unfinished_history", toStrings(d, stepsFrom(r.final.history, last.size()))},
+          {"refused", instancesJson(d, r.result.refused)},
+          {"min_safety", s.controller.min_safety},
+          {"max_tasks", s.controller.max_tasks},
+          {"preference", s.model.preference},
+          {"initial_state", toJson(d, r.initial)},
+          {"true_initial_state", toJson(d, r.true_initial)},
+          {"tasks", tasks},
+          {"accuracy",
+           {{"tasks", tasks.size()}, {"history_correct", history_ok}, {"state_correct", state_ok}}},
+          {"true_history", toStrings(d, stepsFrom(r.final.history, r.start.history.size()))},
+          {"mismatches", mismatchesJson(r.final.mismatches, r.start.mismatches.size())},
+          {"final_true_state", toJson(d, r.final.state)},
+          {"final_believed_state", toJson(d, r.result.final_believed)},
+          {"seconds", secondsJson(seconds)}};
+}
+
+}  // namespace pegaso::report
