@@ -1,83 +1,150 @@
-// `pegaso run SCENARIO [--seed N] [--out DIR] [--json]`: build the world of a
-// scenario, let it settle, render its cameras, and write the initial frames
-// and report.json (scenario, seed, the true initial state read from physics).
-#include <chrono>
+// `pegaso run SCENARIO [--seed N] [--out DIR] [--world physics|model] [--json]`:
+// the closed loop on one seed (docs/design.md, "Data flow"). The monitor
+// chooses tasks in its belief, the world acts them out and is looked at,
+// diagnosis explains what was seen; after each task the bench reads the
+// world's truth (and, in physics, both cameras' frames) to score the belief.
+// Writes DIR/frames/, DIR/report.html and, last, DIR/report.json.
+//
+// Every stop reason is a result (exit 0), a world's fault during the loop
+// (sim_fault) included: the report records it with the steps done so far.
+// A world that cannot be built or settled exits 1, bad input 2.
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bench/command.h"
 #include "bench/output.h"
-#include "bench/scenario/state_json.h"
+#include "bench/physics_world.h"
+#include "bench/report_html.h"
+#include "bench/report_json.h"
 #include "bench/scenario/yaml.h"
-#include "sim/renderer.h"
-#include "sim/world.h"
+#include "controller/golog/parser.h"
+#include "controller/monitor/model_world.h"
+#include "controller/monitor/monitor.h"
 
 namespace pegaso::cli {
 namespace {
+
+namespace fs = std::filesystem;
+using Files = std::vector<std::pair<std::string, std::string>>;  // relative path, bytes
 
 struct RunOptions {
   std::string scenario;
   std::optional<std::string> seed;
   std::string out;
+  std::string world = "physics";
   bool json = false;
 };
 
-double secondsSince(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+// The world the loop acts in; `physics` is set for the physics world.
+struct RunWorld {
+  std::unique_ptr<controller::World> world;
+  PhysicsWorld* physics = nullptr;
+};
+
+RunWorld makeWorld(const ScenarioFile& s, const Domain& d, const std::string& kind,
+                   const State& initial, uint64_t seed) {
+  RunWorld w;
+  if (kind == "physics") {
+    auto p = std::make_unique<PhysicsWorld>(s, seed);
+    w.physics = p.get();
+    w.world = std::move(p);
+  } else {
+    w.world = std::make_unique<controller::ModelWorld>(d, FailureModel::fromSpec(d, s.injected()),
+                                                       initial, seed);
+  }
+  return w;
+}
+
+// "01", "02", ...: the task's number, as exec numbers its actions.
+std::string twoDigits(int n) {
+  std::string text = std::to_string(n);
+  return text.size() < 2 ? "0" + text : text;
+}
+
+// The physics world's last observation, as files to write and their paths.
+std::vector<report::CameraFrames> takeFrames(const PhysicsWorld& p, int task, Files& files) {
+  std::vector<report::CameraFrames> frames;
+  for (const CameraImages& c : p.lastImages()) {
+    const std::string stem = "frames/" + twoDigits(task + 1) + "_" + c.camera;
+    frames.push_back({c.camera, stem + ".png", stem + "_vision.png"});
+    files.emplace_back(frames.back().raw, c.raw_png);
+    files.emplace_back(frames.back().annotated, c.annotated_png);
+  }
+  return frames;
+}
+
+std::string taskLine(const nlohmann::json& t) {
+  std::ostringstream o;
+  std::string trace;
+  for (const auto& a : t["trace"]) trace += (trace.empty() ? "" : "; ") + a.get<std::string>();
+  char ep[32];
+  std::snprintf(ep, sizeof ep, "%.4f", t["ep"].get<double>());
+  o << "task " << t["index"].get<int>() + 1 << "  " << t["task"].get<std::string>() << "  " << trace
+    << "  EP " << ep << "  diagnosis " << (t["history_correct"].get<bool>() ? "ok" : "wrong")
+    << ", belief " << (t["state_correct"].get<bool>() ? "right" : "wrong") << "\n";
+  return o.str();
+}
+
+std::string summaryText(const nlohmann::json& r, const fs::path& html) {
+  std::ostringstream o;
+  o << r["scenario"].get<std::string>() << " (seed " << r["seed"].get<uint64_t>() << ", "
+    << r["world"].get<std::string>() << " world): goal " << r["goal"].get<std::string>() << "\n";
+  for (const auto& t : r["tasks"]) o << taskLine(t);
+  const auto& a = r["accuracy"];
+  char seconds[32];
+  std::snprintf(seconds, sizeof seconds, "%.1f", r["seconds"]["total"].get<double>());
+  o << "stopped: " << r["stop_reason"].get<std::string>() << " ("
+    << r["stop_detail"].get<std::string>() << "); the goal "
+    << (r["goal_true"].get<bool>() ? "holds" : "does not hold") << " in the true state\n"
+    << "history diagnosed " << a["history_correct"].get<int>() << " of " << a["tasks"].get<int>()
+    << ", believed state true " << a["state_correct"].get<int>() << " of " << a["tasks"].get<int>()
+    << ", " << seconds << " s\n"
+    << "report: " << html.string() << "\n";
+  return o.str();
 }
 
 int run(const RunOptions& o) {
   const ScenarioFile s = loadScenario(o.scenario);
   const uint64_t seed = seedOr(o.seed, s.seed);
-  const std::filesystem::path out =
-      o.out.empty() ? std::filesystem::path("out") / s.name : std::filesystem::path(o.out);
+  const fs::path out = o.out.empty() ? fs::path("out") / s.name : fs::path(o.out);
   checkOutputFolder(out, o.out.empty() ? "the output folder" : "--out");
+  const Domain d = Domain::fromScenario(s);
+  const golog::Library lib = golog::loadLibrary(s.tasks_path, d);
+  const golog::Goal goal = golog::Goal::fromScenario(d, s);
+  const FailureModel model = FailureModel::fromSpec(d, s.model);
+  const controller::Monitor monitor(d, lib, goal, model,
+                                    controller::MonitorSettings::fromSpec(s.controller, s.model));
 
   // Everything is computed before anything is written: no partial output.
-  auto t0 = std::chrono::steady_clock::now();
-  sim::World world(s, s.sim, s.vision, seed);
-  const double build = secondsSince(t0);
-  t0 = std::chrono::steady_clock::now();
-  world.settle();
-  const double settle = secondsSince(t0);
-  if (world.unstable()) throw std::runtime_error("physics diverged while the world settled");
-  const Towers truth = world.trueTowers();
-
-  t0 = std::chrono::steady_clock::now();
-  sim::Renderer renderer(world.model());
-  std::vector<std::pair<std::string, std::string>> frames;  // relative path, PNG
-  for (const auto& camera : s.vision.cameras)
-    frames.emplace_back("frames/initial_" + camera + ".png",
-                        encodePng(renderer.render(world, camera, s.vision.width, s.vision.height)));
-  const double render = secondsSince(t0);
-
-  nlohmann::json report;
-  report["scenario"] = s.name;
-  report["file"] = s.file;
-  report["seed"] = seed;
-  report["true_initial_state"] = toJson(truth);
-  report["frames"] = nlohmann::json::object();
-  for (size_t i = 0; i < frames.size(); ++i)
-    report["frames"][s.vision.cameras[i]] = frames[i].first;
-  report["timings"] = {{"build_s", build}, {"settle_s", settle}, {"render_s", render}};
+  report::RunRecord rec;
+  rec.world = o.world;
+  rec.seed = seed;
+  rec.initial = State::initial(d, s);
+  RunWorld w = makeWorld(s, d, o.world, rec.initial, seed);
+  rec.start = w.world->truth();
+  Files files;
+  rec.result = monitor.run(*w.world, rec.initial, [&](const controller::TaskRecord& t) {
+    report::TaskTruth after{w.world->truth(), {}};
+    if (w.physics) after.frames = takeFrames(*w.physics, t.index, files);
+    rec.after.push_back(std::move(after));
+  });
+  rec.final = w.world->truth();
+  rec.true_initial = w.physics ? w.physics->trueInitial() : rec.initial;
+  const nlohmann::json report = report::reportJson(s, d, goal, rec);
+  files.emplace_back("report.html", report::reportHtml(report));
 
   // report.json last: its presence says the run's output is complete.
-  for (const auto& [path, png] : frames) writeFileAtomic(out / path, png);
+  for (const auto& [path, bytes] : files) writeFileAtomic(out / path, bytes);
   writeFileAtomic(out / "report.json", report.dump(2) + "\n");
-
-  if (o.json) {
-    std::cout << report.dump() << "\n";
-  } else {
-    std::cout << s.name << " (seed " << seed << "): true initial state " << toJson(truth).dump()
-              << "\n";
-    for (const auto& [path, png] : frames) std::cout << "wrote " << (out / path).string() << "\n";
-    std::cout << "wrote " << (out / "report.json").string() << "\n";
-  }
+  std::cout << (o.json ? report.dump() + "\n" : summaryText(report, out / "report.html"))
+            << std::flush;
   return kOk;
 }
 
@@ -86,11 +153,17 @@ int run(const RunOptions& o) {
 void addRun(CLI::App& app, Runner* selected) {
   auto opts = std::make_shared<RunOptions>();
   auto* cmd = app.add_subcommand(
-      "run", "Build a scenario's world, settle it, and write its initial frames and report");
+      "run", "The closed loop on one seed: choose, act, observe, diagnose; report.html");
   cmd->add_option("SCENARIO", opts->scenario, "scenario file (YAML)")->required();
-  cmd->add_option("--seed", opts->seed, "seed (default: the scenario's)");
+  cmd->add_option("--seed", opts->seed,
+                  "seed of the world and the injection (default: the "
+                  "scenario's)");
   cmd->add_option("--out", opts->out, "output folder (default: out/<scenario name>)");
-  cmd->add_flag("--json", opts->json, "print the report as one JSON object");
+  cmd->add_option("--world", opts->world,
+                  "physics (MuJoCo, rendering, vision) or model (the failure model alone)")
+      ->check(CLI::IsMember({"physics", "model"}))
+      ->capture_default_str();
+  cmd->add_flag("--json", opts->json, "print report.json's content on one line");
   cmd->callback([selected, opts] { *selected = [opts] { return run(*opts); }; });
 }
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # pegaso's one-command setup: install what is missing, build, then either run
-# the default scenario (`run`: only pegaso is built) or the test suite
+# the default scenario's closed loop (`run`: only pegaso is built) or the test suite
 # (`test`). Idempotent.
 # Environment: PEGASO_BUILD (build folder, default build), PEGASO_SANITIZE
 # (ON or address: ASan+UBSan build; thread: ThreadSanitizer build),
@@ -16,7 +16,8 @@ cd "$root"
 # What pegaso needs; the tests and benchmarks need GoogleTest and Google Benchmark too.
 packages=(g++ cmake make pkg-config libmujoco-dev libosmesa6-dev libopencv-dev libfcl-dev
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libspng-dev)
-[ "$mode" = test ] && packages+=(libgtest-dev libgmock-dev libbenchmark-dev)
+# report.html's test opens the page in headless Chromium and reads it with python3.
+[ "$mode" = test ] && packages+=(libgtest-dev libgmock-dev libbenchmark-dev chromium python3)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -48,7 +49,7 @@ cmake --build "$build" -j "$(nproc)" --target "${targets[@]}"
 if [ "$mode" = run ]; then
   out=out/express_pallet
   "$build/bench/pegaso" run scenarios/express_pallet.yaml --out "$out"
-  echo "pegaso: output in $root/$out"
+  echo "pegaso: the run's report: $root/$out/report.html (report.json, frames/ beside it)"
 else
   labels=()
   [ -n "${PEGASO_TEST_LABELS:-}" ] && labels=(-L "$PEGASO_TEST_LABELS")

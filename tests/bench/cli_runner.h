@@ -1,6 +1,7 @@
 // Runs the built `pegaso` as a user does, for the CLI tests of bench/.
 #pragma once
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -54,6 +55,16 @@ inline Result pegaso(const std::string& args, const fs::path& cwd = {}) {
   r.err = readAll(dir / "err");
   fs::remove_all(dir);
   return r;
+}
+
+// Bad input as docs/design.md has it: exit 2, one line on stderr starting
+// "pegaso: " and containing `what`, nothing on stdout.
+inline void expectInputError(const Result& r, const std::string& what) {
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, "");
+  EXPECT_THAT(r.err, ::testing::StartsWith("pegaso: "));
+  EXPECT_THAT(r.err, ::testing::HasSubstr(what));
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
 }
 
 }  // namespace pegaso::testing_cli

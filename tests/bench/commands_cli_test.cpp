@@ -21,6 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
+using testing_cli::expectInputError;
 using testing_cli::pegaso;
 using testing_cli::Result;
 using testing_cli::shellQuote;
@@ -46,15 +47,6 @@ nlohmann::json jsonOf(const Result& r) {
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.err, "");
   return nlohmann::json::parse(r.out);
-}
-
-// Exit 2, one line on stderr containing `what`, nothing on stdout.
-void expectInputError(const Result& r, const std::string& what) {
-  EXPECT_EQ(r.code, 2);
-  EXPECT_EQ(r.out, "");
-  EXPECT_THAT(r.err, StartsWith("pegaso: "));
-  EXPECT_THAT(r.err, HasSubstr(what));
-  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
 }
 
 TEST(EpCommand, PrintsTheEpAndLeavesTheLibraryComputes) {
@@ -140,17 +132,6 @@ TEST(TasksCommand, RanksByProgressThenEp) {
   // The first move of the goal: found the p3 tower on l3.
   EXPECT_EQ(is[0]["task"], "found");
   EXPECT_EQ(is[0]["trace"], nlohmann::json({"goTo(p3)", "grasp(p3)", "moveTo(p3,l3)", "goTo(l0)"}));
-}
-
-TEST(RunCommand, WritesFramesAndTheTrueInitialState) {
-  World w;
-  fs::path out = testing_cli::testDir("run") / "out";
-  auto j = jsonOf(pegaso(run("run", "--json --out " + shellQuote(out.string()))));
-  EXPECT_EQ(j["true_initial_state"], toJson(w.d, w.s0));
-  for (const char* f : {"frames/initial_top.png", "frames/initial_side.png"})
-    EXPECT_GT(fs::file_size(out / f), 1000u) << f;
-  EXPECT_EQ(nlohmann::json::parse(testing_cli::readAll(out / "report.json"))["scenario"], w.s.name);
-  fs::remove_all(out.parent_path());
 }
 
 TEST(PerceiveCommand, TheInitialSceneIsSeenAsItIs) {
