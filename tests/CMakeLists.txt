@@ -34,3 +34,11 @@ endif()
 # Every comment, README and document names only repository paths that exist.
 add_test(NAME doc_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/doc_paths.sh)
 set_tests_properties(doc_paths PROPERTIES LABELS docs)
+# report.html of `pegaso run`, rendered by headless Chromium (bench/quickstart.sh
+# test installs it and python3).
+if(TARGET pegaso)
+  add_test(NAME report_browser
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/report_browser_test.py
+                   $<TARGET_FILE:pegaso> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(report_browser PROPERTIES LABELS "bench;browser" TIMEOUT 900)
+endif()
