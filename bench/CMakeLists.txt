@@ -1,7 +1,8 @@
 add_subdirectory(scenario)
+add_subdirectory(mc)
 
-pegaso_library(bench scenario reasoning sim vision golog planner monitor nlohmann_json::nlohmann_json
-               CLI11::CLI11 spdlog::spdlog PkgConfig::SPNG Threads::Threads)
+pegaso_library(bench scenario mc reasoning sim vision golog planner monitor
+               nlohmann_json::nlohmann_json CLI11::CLI11 spdlog::spdlog PkgConfig::SPNG Threads::Threads)
 pegaso_precompile(bench <CLI/CLI.hpp> <nlohmann/json.hpp> <fcl/fcl.h> <Eigen/Dense>
                   <opencv2/core.hpp>)
 

@@ -1,0 +1,34 @@
+#include "bench/mc/json_io.h"
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "reasoning/error.h"
+
+namespace pegaso::mc {
+
+std::string readBytes(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + p.string());
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string plainMessage(const nlohmann::json::exception& e) {
+  const std::string m = e.what();
+  const size_t tag = m.find("] ");
+  return m.rfind("[json.exception", 0) == 0 && tag != std::string::npos ? m.substr(tag + 2) : m;
+}
+
+nlohmann::json parseJson(const std::string& text, const std::string& what) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(what + ": not JSON (a syntax error at character " + std::to_string(e.byte) +
+                     ")");
+  }
+}
+
+}  // namespace pegaso::mc

@@ -1,0 +1,115 @@
+#include "bench/mc/trial.h"
+
+#include <chrono>
+#include <utility>
+
+#include "bench/mc/tally.h"
+#include "controller/golog/parser.h"
+#include "controller/monitor/model_world.h"
+#include "reasoning/expected_probability.h"
+
+namespace pegaso::mc {
+namespace {
+
+using controller::Truth;
+
+double secondsSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+void addTallies(Tallies& to, const Tallies& from) {
+  for (int k = 0; k < kKinds; ++k) to[k] += from[k];
+}
+
+// The world's stages between two truths.
+void addStages(RunSeconds& to, const controller::StageSeconds& now,
+               const controller::StageSeconds& before) {
+  to.physics += now.physics - before.physics;
+  to.planning += now.planning - before.planning;
+  to.render += now.render - before.render;
+  to.vision += now.vision - before.vision;
+  to.reasoning += now.reasoning - before.reasoning;
+}
+
+}  // namespace
+
+WorldFactory modelWorldFactory(const ScenarioFile& s) {
+  return [&s](const Domain& d, uint64_t seed) -> std::unique_ptr<controller::World> {
+    return std::make_unique<controller::ModelWorld>(d, FailureModel::fromSpec(d, s.injected()),
+                                                    State::initial(d, s), seed);
+  };
+}
+
+Trial::Trial(const ScenarioFile& s, WorldFactory factory)
+    : d_(Domain::fromScenario(s)),
+      lib_(golog::loadLibrary(s.tasks_path, d_)),
+      goal_(golog::Goal::fromScenario(d_, s)),
+      model_(FailureModel::fromSpec(d_, s.model)),
+      injection_(FailureModel::fromSpec(d_, s.injected())),
+      initial_(State::initial(d_, s)),
+      monitor_(d_, lib_, goal_, model_,
+               controller::MonitorSettings::fromSpec(s.controller, s.model)),
+      factory_(std::move(factory)) {}
+
+TaskResult Trial::score(const controller::TaskRecord& t, const Truth& before,
+                        const Truth& now) const {
+  const Event truth = stepsFrom(now.history, before.history.size());
+  TaskResult r;
+  r.task = t.chosen.task;
+  r.ep = t.chosen.ep;
+  r.true_history = toStrings(d_, truth);
+  if (t.diagnosis.consistent) r.diagnosed_history = toStrings(d_, t.diagnosis.best.event);
+  r.history_correct = t.diagnosis.consistent && t.diagnosis.best.event == truth;
+  r.state_correct = t.believed_after == now.state;
+  r.ideal_reached = idealGoal(d_, t.chosen.ideal)(now.state);
+  r.optimal = optimalHistoryAccuracy(d_, model_, Belief::known(t.believed_before), t.chosen.trace);
+  r.mismatches = static_cast<int>(now.mismatches.size() - before.mismatches.size());
+  return r;
+}
+
+// The closed loop of one run into r; throws what the world or monitor throws.
+void Trial::loop(RunRecord& r, uint64_t seed) const {
+  const std::unique_ptr<controller::World> world = factory_(d_, seed);
+  const Truth start = world->truth();
+  Truth before = start;
+  const controller::RunResult result =
+      monitor_.run(*world, initial_, [&](const controller::TaskRecord& t) {
+        Truth now = world->truth();
+        r.tasks.push_back(score(t, before, now));
+        // Kept should the run throw later; the normal end sets both in full.
+        r.seconds.reasoning += t.reasoning_seconds;
+        r.mismatches += r.tasks.back().mismatches;
+        addTallies(r.injected, tallyInjected(d_, injection_, before.state,
+                                             stepsFrom(now.history, before.history.size())));
+        before = std::move(now);
+      });
+  const Truth final = world->truth();
+  // A fault ends a task midway: its steps so far follow the last whole task's.
+  addTallies(r.injected, tallyInjected(d_, injection_, before.state,
+                                       stepsFrom(final.history, before.history.size())));
+  r.goal_reached = result.stop == controller::StopReason::kGoal;
+  r.goal_true = goal_.holds(final.state);
+  r.stop_reason = controller::stopReasonName(result.stop);
+  if (result.stop == controller::StopReason::kSimFault) r.sim_fault = result.fault;
+  r.mismatches = static_cast<int>(final.mismatches.size() - start.mismatches.size());
+  r.seconds.reasoning = result.reasoning_seconds;  // the tasks' and the last choice's
+  addStages(r.seconds, final.seconds, start.seconds);
+}
+
+RunRecord Trial::run(int64_t index, uint64_t seed) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  RunRecord r;
+  r.run = index;
+  r.seed = seed;
+  try {
+    loop(r, seed);
+  } catch (const std::exception& e) {
+    r.goal_reached = r.goal_true = false;
+    r.stop_reason = controller::stopReasonName(controller::StopReason::kSimFault);
+    r.sim_fault = e.what();
+  }
+  r.seconds.total = secondsSince(t0);
+  return r;
+}
+
+}  // namespace pegaso::mc
