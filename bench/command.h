@@ -25,6 +25,8 @@ void addDiagnose(CLI::App& app, Runner* selected);
 void addTasks(CLI::App& app, Runner* selected);
 void addPerceive(CLI::App& app, Runner* selected);
 void addExec(CLI::App& app, Runner* selected);
+void addMc(CLI::App& app, Runner* selected);
+void addMerge(CLI::App& app, Runner* selected);
 
 // The values of the command line that CLI11 takes as plain text, checked
 // here (cmd_args.cpp); each throws InputError("--option: ...") when bad.

@@ -40,6 +40,8 @@ int main(int argc, char** argv) {
   cli::addTasks(app, &selected);
   cli::addPerceive(app, &selected);
   cli::addExec(app, &selected);
+  cli::addMc(app, &selected);
+  cli::addMerge(app, &selected);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

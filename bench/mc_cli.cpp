@@ -1,0 +1,89 @@
+#include "bench/mc_cli.h"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include "bench/command.h"
+#include "bench/output.h"
+#include "reasoning/error.h"
+
+namespace pegaso::cli {
+namespace {
+
+// "0.9812 [0.9793, 0.9830]", or "- (no trials)".
+std::string interval(const mc::Interval& i) {
+  if (!i.value) return "- (none)";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.4f [%.4f, %.4f]", *i.value, i.lo, i.hi);
+  return text;
+}
+
+std::string summaryText(const std::filesystem::path& dir, const nlohmann::ordered_json& j) {
+  const auto& p = j["mc"];
+  const auto wilson = [&](const nlohmann::ordered_json& w) {
+    mc::Interval i;
+    if (!w["value"].is_null()) i.value = w["value"].get<double>();
+    i.lo = w["lo"].get<double>();
+    i.hi = w["hi"].get<double>();
+    return interval(i);
+  };
+  char rate[32];
+  std::snprintf(rate, sizeof rate, "%.1f", j["timing"]["runs_per_second"].get<double>());
+  std::ostringstream o;
+  o << p["scenario"].get<std::string>() << ", " << p["world"].get<std::string>() << " world, seed "
+    << p["seed"].get<uint64_t>() << ", shard " << p["shard"].get<std::string>() << ": "
+    << j["runs"].get<int64_t>() << " runs in " << dir.string() << "\n"
+    << "goal rate " << wilson(j["goal_rate"]) << "\n"
+    << "state accuracy " << wilson(j["state_accuracy"]) << "\n"
+    << "history accuracy " << wilson(j["history_accuracy"]) << ", optimal "
+    << wilson(j["optimal_history_accuracy"]) << "\n"
+    << j["tasks"].get<int64_t>() << " tasks, " << j["unexplained"]["tasks"].get<int64_t>()
+    << " unexplained, " << j["mismatches"]["count"].get<int64_t>() << " mismatches, "
+    << j["sim_faults"]["runs"].get<int64_t>() << " sim faults; " << rate << " runs/s\n";
+  return o.str();
+}
+
+}  // namespace
+
+void GateOptions::addTo(CLI::App* cmd) {
+  cmd->add_option("--min-state-accuracy", state_accuracy,
+                  "fail (exit 3) when the state accuracy's lower 95% bound is below this");
+  cmd->add_option("--min-history-accuracy", history_accuracy,
+                  "fail (exit 3) when the history accuracy's lower 95% bound is below this");
+  cmd->add_option("--min-goal-rate", goal_rate,
+                  "fail (exit 3) when the goal rate's lower 95% bound is below this");
+}
+
+std::vector<mc::Gate> GateOptions::gates() const {
+  struct Given {
+    const char* option;
+    const char* name;
+    const std::optional<double>& value;
+  };
+  const Given all[] = {{"--min-state-accuracy", "state_accuracy", state_accuracy},
+                       {"--min-history-accuracy", "history_accuracy", history_accuracy},
+                       {"--min-goal-rate", "goal_rate", goal_rate}};
+  std::vector<mc::Gate> out;
+  for (const Given& g : all) {
+    if (!g.value) continue;
+    if (!std::isfinite(*g.value))
+      throw InputError(std::string(g.option) + ": expected a finite number");
+    out.push_back({g.name, *g.value});
+  }
+  return out;
+}
+
+int finishMc(const std::filesystem::path& dir, const mc::Summary& summary, const mc::McParams& p,
+             const mc::Timing& timing, bool json, const std::vector<mc::Gate>& gates) {
+  const nlohmann::ordered_json j = summary.toJson(p, timing);
+  writeFileAtomic(dir / "summary.json", j.dump(2) + "\n");
+  std::cout << (json ? j.dump() + "\n" : summaryText(dir, j)) << std::flush;
+  const std::vector<std::string> failed = mc::failedGates(summary, gates);
+  for (const std::string& line : failed) std::cerr << "pegaso: " << line << "\n";
+  return failed.empty() ? kOk : kGateFailed;
+}
+
+}  // namespace pegaso::cli

@@ -1,0 +1,29 @@
+// What `pegaso mc` and `pegaso merge` share (docs/design.md, "Monte Carlo"):
+// the gate options, and finishing an MC's folder: summary.json written last,
+// the summary printed, the gates checked (exit 3 when one fails).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include "bench/mc/summary.h"
+
+namespace pegaso::cli {
+
+// --min-state-accuracy, --min-history-accuracy, --min-goal-rate.
+struct GateOptions {
+  std::optional<double> state_accuracy, history_accuracy, goal_rate;
+  void addTo(CLI::App* cmd);
+  // The gates given; throws InputError for a threshold that is not finite.
+  std::vector<mc::Gate> gates() const;
+};
+
+// Writes DIR/summary.json, prints the summary (its JSON on one line with
+// `json`, else a few lines of text) and one line on stderr per failed gate;
+// returns kGateFailed when a gate failed, else kOk.
+int finishMc(const std::filesystem::path& dir, const mc::Summary& summary, const mc::McParams& p,
+             const mc::Timing& timing, bool json, const std::vector<mc::Gate>& gates);
+
+}  // namespace pegaso::cli
