@@ -3,6 +3,8 @@
 #include <chrono>
 #include <utility>
 
+#include "reasoning/expected_probability.h"
+
 namespace pegaso::controller {
 namespace {
 
@@ -82,12 +84,69 @@ MonitorSettings MonitorSettings::fromSpec(const ControllerSpec& c, const ModelSp
   s.choice = TaskChoiceSettings::fromSpec(c);
   s.max_tasks = c.max_tasks;
   s.preference = parsePreference(model.preference);
+  s.observe_each_action = c.observe == "after_action";
   return s;
 }
 
 Monitor::Monitor(const Domain& d, const golog::Library& lib, const golog::Goal& goal,
                  const FailureModel& model, MonitorSettings settings)
     : domain_(d), lib_(lib), goal_(goal), model_(model), settings_(std::move(settings)) {}
+
+// Every step of the explained event a success, and no exogenous action.
+bool ideal(const Diagnosis& g) {
+  if (!g.consistent) return false;
+  for (const Step& step : g.best.event)
+    if (!step.control || !step.success) return false;
+  return true;
+}
+
+void Monitor::actAndLook(World& world, const Belief& belief, TaskRecord& r) const {
+  const Plan& trace = r.chosen.trace;
+  // Each look explains the actions since the last one, from the state the
+  // last one explained; the task's explanation is their chain.
+  Belief from = belief;
+  size_t first = 0;
+  Event chain;
+  double p = 1;
+  for (size_t i = 0; i < trace.size(); ++i) {
+    world.execute(trace[i]);
+    r.executed = static_cast<int>(i + 1);
+    const bool last = i + 1 == trace.size();
+    if (!last && !settings_.observe_each_action) continue;
+    r.observation = world.observe();
+    const auto t0 = std::chrono::steady_clock::now();
+    const Plan part(trace.begin() + first, trace.begin() + i + 1);
+    r.diagnosis = diagnose(domain_, model_, from, part, r.observation.percepts,
+                           settings_.preference, settings_.k_alternatives);
+    r.reasoning_seconds += secondsSince(t0);
+    if (!r.diagnosis.consistent) break;
+    chain.insert(chain.end(), r.diagnosis.best.event.begin(), r.diagnosis.best.event.end());
+    p *= r.diagnosis.best.probability;
+    r.diagnosis.best.event = chain;
+    r.diagnosis.best.probability = p;
+    from = Belief::known(r.diagnosis.state);
+    first = i + 1;
+    // Looking after each action: what it sees is not the ideal progress,
+    // so the rest of the trace is given up.
+    if (!last && !ideal(r.diagnosis)) break;
+  }
+}
+
+State Monitor::believe(TaskRecord& r) const {
+  if (r.diagnosis.consistent) {
+    r.belief_source = BeliefSource::kExplained;
+    return r.diagnosis.state;
+  }
+  if (r.diagnosis.perceived) {
+    r.belief_source = BeliefSource::kPerceived;
+    return *r.diagnosis.perceived;
+  }
+  r.belief_source = BeliefSource::kExpected;
+  return r.executed == static_cast<int>(r.chosen.trace.size())
+             ? r.chosen.ideal
+             : idealOutcome(domain_, r.believed_before,
+                            Plan(r.chosen.trace.begin(), r.chosen.trace.begin() + r.executed));
+}
 
 RunResult Monitor::run(World& world, const State& initial,
                        const std::function<void(const TaskRecord&)>& after_task) const {
@@ -102,48 +161,33 @@ RunResult Monitor::run(World& world, const State& initial,
       out.stop = StopReason::kMaxTasks;
       break;
     }
-    auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = std::chrono::steady_clock::now();
     const Belief belief = Belief::known(believed);
     TaskChoice choice = chooseTask(lib_, goal_, model_, belief, settings_.choice);
-    double reasoning = secondsSince(t0);
     const TaskInstance* chosen = pick(domain_, choice, believed);
+    TaskRecord r;
+    r.reasoning_seconds = secondsSince(t0);
+    out.reasoning_seconds += r.reasoning_seconds;
     if (!chosen) {
       out.stop = choice.instances.empty() ? StopReason::kNoTask : StopReason::kNoSafeTask;
       out.refused = std::move(choice.instances);
-      out.reasoning_seconds += reasoning;
       break;
     }
-    TaskRecord r;
     r.index = static_cast<int>(out.tasks.size());
     r.chosen = *chosen;
     splitRivals(choice, chosen, r);
     r.believed_before = believed;
+    const double choosing = r.reasoning_seconds;
     try {
-      for (const Action& a : r.chosen.trace) world.execute(a);
-      r.observation = world.observe();
+      actAndLook(world, belief, r);
     } catch (const WorldFault& e) {
       out.stop = StopReason::kSimFault;
       out.fault = e.what();
-      out.reasoning_seconds += reasoning;
+      out.reasoning_seconds += r.reasoning_seconds - choosing;
       break;
     }
-    t0 = std::chrono::steady_clock::now();
-    r.diagnosis = diagnose(domain_, model_, belief, r.chosen.trace, r.observation.percepts,
-                           settings_.preference, settings_.k_alternatives);
-    reasoning += secondsSince(t0);
-    if (r.diagnosis.consistent) {
-      r.belief_source = BeliefSource::kExplained;
-      believed = r.diagnosis.state;
-    } else if (r.diagnosis.perceived) {
-      r.belief_source = BeliefSource::kPerceived;
-      believed = *r.diagnosis.perceived;
-    } else {
-      r.belief_source = BeliefSource::kExpected;
-      believed = r.chosen.ideal;
-    }
-    r.believed_after = believed;
-    r.reasoning_seconds = reasoning;
-    out.reasoning_seconds += reasoning;
+    out.reasoning_seconds += r.reasoning_seconds - choosing;
+    believed = r.believed_after = believe(r);
     out.tasks.push_back(std::move(r));
     if (after_task) after_task(out.tasks.back());
   }

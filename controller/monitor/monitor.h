@@ -44,8 +44,9 @@ struct TaskRecord {
   std::vector<TaskInstance> refused;  // instances under min_safety, best first
   std::vector<TaskInstance> beaten;   // the other safe instances, best first
   State believed_before;              // the believed state the task was chosen in
-  Observation observation;
-  Diagnosis diagnosis;
+  int executed = 0;                   // the actions of the trace executed (all, unless given up)
+  Observation observation;            // the last look
+  Diagnosis diagnosis;                // of the last look, against the executed actions
   BeliefSource belief_source = BeliefSource::kExplained;
   State believed_after;          // the believed state after the task
   double reasoning_seconds = 0;  // choosing and diagnosing
@@ -66,6 +67,10 @@ struct MonitorSettings {
   int max_tasks = 20;
   Preference preference = Preference::kMap;
   int k_alternatives = 3;
+  // controller.observe: after_action looks after every action and gives up
+  // the rest of the trace as soon as what it sees is not the ideal progress;
+  // after_task looks once, after the whole trace.
+  bool observe_each_action = false;
   // The scenario's controller block and its model's diagnosis preference.
   static MonitorSettings fromSpec(const ControllerSpec& c, const ModelSpec& model);
 };
@@ -83,6 +88,11 @@ class Monitor {
                 const std::function<void(const TaskRecord&)>& after_task = {}) const;
 
  private:
+  // Executes r's trace and looks (r.executed, observation, diagnosis).
+  void actAndLook(World& world, const Belief& belief, TaskRecord& r) const;
+  // The belief after r, and where it came from.
+  State believe(TaskRecord& r) const;
+
   const Domain& domain_;
   const golog::Library& lib_;
   const golog::Goal& goal_;

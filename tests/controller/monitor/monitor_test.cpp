@@ -106,6 +106,7 @@ TEST_F(Fixture, ExecutesTheChosenTraceBlindlyAndBelievesTheExplainedState) {
   ASSERT_EQ(r.tasks.size(), 1u);
   const TaskRecord& t = r.tasks[0];
   EXPECT_EQ(w.executed, t.chosen.trace);
+  EXPECT_EQ(t.executed, 4);
   EXPECT_TRUE(t.diagnosis.consistent);
   EXPECT_EQ(t.belief_source, BeliefSource::kExplained);
   for (const Step& step : t.diagnosis.best.event) EXPECT_TRUE(step.control && step.success);
@@ -174,6 +175,47 @@ TEST_F(Fixture, AFallIsDiagnosedAndRecoverBringsThePayloadBackFirst) {
   EXPECT_EQ(r.tasks[1].chosen.task, "recover");
   EXPECT_EQ(toString(d, r.tasks[1].chosen.trace[0]), "goTo(p2)");
   EXPECT_FALSE(r.tasks[1].chosen.ideal.badPosition(d, *d.find("p2")));
+}
+
+TEST_F(Fixture, LookingAfterEachActionGivesUpTheTraceAtTheFirstSurprise) {
+  settings.observe_each_action = true;
+  settings.max_tasks = 1;
+  const Plan trace =
+      chooseTask(lib, goal, model, Belief::known(initial), settings.choice).chosen()->trace;
+  ASSERT_EQ(trace.size(), 4u);
+  // The first goTo went as planned; after the grasp its payload is on the ground.
+  const State at = progress(d, initial, trace[0]);
+  State lost = at;
+  lost.setOn(trace[0].x, d.ground());
+  lost.setEE(d.lost());
+  ScriptedWorld w(d, {at, lost});
+  RunResult r = run(w, initial);
+  ASSERT_EQ(r.tasks.size(), 1u);
+  const TaskRecord& t = r.tasks[0];
+  EXPECT_EQ(t.executed, 2);
+  EXPECT_EQ(w.executed, Plan(trace.begin(), trace.begin() + 2));
+  ASSERT_TRUE(t.diagnosis.consistent);
+  // Both looks explained: the goTo seen done, then the grasp failed and its payload fell.
+  const std::string x = d.name(trace[0].x);
+  EXPECT_EQ(toString(d, t.diagnosis.best.event),
+            "<1,goTo(" + x + ")>; <0,grasp(" + x + ")>; fall(" + x + ")");
+  EXPECT_EQ(t.believed_after, lost);
+}
+
+TEST_F(Fixture, LookingAfterEachActionGoesOnWhileAllIsAsPlanned) {
+  settings.observe_each_action = true;
+  settings.max_tasks = 1;
+  const Plan trace =
+      chooseTask(lib, goal, model, Belief::known(initial), settings.choice).chosen()->trace;
+  std::deque<State> looks;
+  State s = initial;
+  for (const Action& a : trace) looks.push_back(s = progress(d, s, a));
+  ScriptedWorld w(d, looks);
+  RunResult r = run(w, initial);
+  ASSERT_EQ(r.tasks.size(), 1u);
+  EXPECT_EQ(r.tasks[0].executed, 4);
+  EXPECT_EQ(w.executed, trace);
+  EXPECT_EQ(r.tasks[0].believed_after, s);
 }
 
 TEST_F(Fixture, MaxTasksBoundsTheRun) {
