@@ -97,6 +97,7 @@ json taskJson(const Domain& d, const RunRecord& r, size_t i) {
   return {{"index", t.index},
           {"task", t.chosen.task},
           {"trace", planJson(d, t.chosen.trace)},
+          {"executed", t.executed},
           {"ep", t.chosen.ep},
           {"progress", t.chosen.progress},
           {"beaten", instancesJson(d, t.beaten)},
