@@ -57,7 +57,10 @@ void World::sync() {
 }
 
 bool World::unstable() const {
-  for (int w : {mjWARN_BADQACC, mjWARN_CONTACTFULL, mjWARN_CNSTRFULL, mjWARN_INERTIA})
+  // MuJoCo resets the data to the model's qpos0 after a bad position,
+  // velocity or acceleration, and only its warning counters keep the news.
+  for (int w : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC, mjWARN_CONTACTFULL,
+                mjWARN_CNSTRFULL, mjWARN_INERTIA})
     if (data_->warning[w].number > 0) return true;
   for (int i = 0; i < model_->nq; ++i)
     if (!std::isfinite(data_->qpos[i])) return true;

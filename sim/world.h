@@ -65,7 +65,8 @@ class World {
   // kSettleSteps steps, letting the payloads come to rest.
   void settle() { step(kSettleSteps); }
   // True when physics can no longer be trusted: it diverged (a bad
-  // acceleration, a non-finite qpos) or ran out of room for contacts.
+  // position, velocity or acceleration, a non-finite qpos) or ran out of
+  // room for contacts.
   bool unstable() const;
 
   // Arm joint positions and their commanded targets (j1..j7).
