@@ -55,7 +55,9 @@ PhysicsWorld::PhysicsWorld(const ScenarioFile& s, uint64_t seed)
       actor_(s_, world_, seed),
       renderer_(world_.model()),
       perceiver_(visionScene(s_, world_)),
-      noise_rng_(seed ^ kNoiseStream) {}
+      noise_rng_(seed ^ kNoiseStream) {
+  if (world_.unstable()) throw controller::WorldFault("physics diverged while the world settled");
+}
 
 void PhysicsWorld::execute(const Action& a) {
   const std::string what = actionWords(domain(), a, counts_.actions);

@@ -62,7 +62,8 @@ class PhysicsWorld : public controller::World {
   // Builds the world of `s` with ground payloads placed by `seed` and
   // settles it; the Actor injects `s.injected()` from `seed`. Throws
   // InputError when the ground payloads find no room, sim::MujocoError when
-  // the model does not compile or OSMesa cannot start.
+  // the model does not compile or OSMesa cannot start, controller::WorldFault
+  // when physics diverged while settling.
   PhysicsWorld(const ScenarioFile& s, uint64_t seed);
   PhysicsWorld(const PhysicsWorld&) = delete;
   PhysicsWorld& operator=(const PhysicsWorld&) = delete;
