@@ -1,0 +1,160 @@
+// The closed loop (controller/monitor/monitor.h) on scenarios/express_pallet.yaml
+// with its own failure model and seed: one whole run of the monitor over the
+// physics world (bench/physics_world.h), the world built and settled outside
+// the timing; its wall time split into physics, planning, rendering, vision
+// and reasoning (counters in seconds), and its ratio to the raw work under
+// it: as many raw mj_step calls as each action stepped, on the same model
+// from the data the action started from, plus a render of every camera from
+// the data of each observation (sim::Renderer::render: scene update, draw,
+// read-back, row flip and metric depth). The wall time of the run is the
+// benchmark's time (copying the data out is taken off it). Then the model world's runs per
+// second (controller/monitor/model_world.h): the same loop with no simulator.
+// Quote the medians of the repetitions.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "bench/physics_world.h"
+#include "bench/scenario/yaml.h"
+#include "controller/monitor/model_world.h"
+#include "sim/renderer.h"
+#include "tests/fixtures/closed_loop.h"
+#include "tests/fixtures/paths.h"
+
+namespace pegaso {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+const fixtures::ClosedLoop& expressPallet() {
+  static const auto* loop =
+      new fixtures::ClosedLoop(loadScenario(fixtures::shippedScenarioPath("express_pallet.yaml")));
+  return *loop;
+}
+
+// The physics world, with a copy of the simulator's data before each action
+// and at each observation (the copies' time is kept, to take out of the run's).
+class Recording : public controller::World {
+ public:
+  explicit Recording(PhysicsWorld& w) : w_(w) {}
+  void execute(const Action& a) override {
+    before_actions.push_back(copy());
+    w_.execute(a);
+    steps.push_back(w_.reports().back().physics_steps);
+  }
+  controller::Observation observe() override {
+    at_observations.push_back(copy());
+    return w_.observe();
+  }
+  controller::Truth truth() const override { return w_.truth(); }
+
+  std::vector<sim::DataPtr> before_actions, at_observations;
+  std::vector<int> steps;  // per action
+  double copy_seconds = 0;
+
+ private:
+  sim::DataPtr copy() {
+    const auto t0 = Clock::now();
+    const mjModel* m = w_.simWorld().model();
+    sim::DataPtr d = sim::makeData(m);
+    mj_copyData(d.get(), m, w_.simWorld().data());
+    copy_seconds += since(t0);
+    return d;
+  }
+  PhysicsWorld& w_;
+};
+
+// Seconds of the raw work under a recorded run: from the data before each
+// action, as many mj_step calls as it stepped (the arm holding its last
+// command); from the data at each observation, a render of every camera.
+std::pair<double, double> rawWork(Recording& rec, PhysicsWorld& w, const ScenarioFile& s) {
+  const mjModel* m = w.simWorld().model();
+  const auto t0 = Clock::now();
+  for (size_t i = 0; i < rec.steps.size(); ++i)
+    for (int k = 0; k < rec.steps[i]; ++k) mj_step(m, rec.before_actions[i].get());
+  const double step = since(t0);
+  sim::Renderer r(m);
+  const auto t1 = Clock::now();
+  for (const sim::DataPtr& d : rec.at_observations)
+    for (const std::string& camera : s.vision.cameras)
+      benchmark::DoNotOptimize(r.render(d.get(), camera, s.vision.width, s.vision.height));
+  return {step, since(t1)};
+}
+
+void BM_ClosedLoopPhysics(benchmark::State& state) {
+  const fixtures::ClosedLoop& loop = expressPallet();
+  controller::StageSeconds stages;
+  double wall = 0, raw_step = 0, raw_render = 0, steps = 0, frames = 0, tasks = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto world = std::make_unique<PhysicsWorld>(loop.s, loop.s.seed);
+    Recording rec(*world);
+    state.ResumeTiming();
+    const auto t0 = Clock::now();
+    const controller::RunResult r = loop.run(rec);
+    wall += since(t0) - rec.copy_seconds;
+    state.PauseTiming();
+    if (r.stop != controller::StopReason::kGoal) state.SkipWithError("the goal was not reached");
+    controller::StageSeconds s = world->truth().seconds;
+    s.reasoning = r.reasoning_seconds;
+    stages += s;
+    const PhysicsWorldCounts& c = world->counts();
+    const auto [step_s, render_s] = rawWork(rec, *world, loop.s);
+    raw_step += step_s;
+    raw_render += render_s;
+    steps += c.physics_steps;
+    frames += c.frames;
+    tasks += r.tasks.size();
+    world.reset();
+    state.ResumeTiming();
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["physics_s"] = stages.physics / n;
+  state.counters["planning_s"] = stages.planning / n;
+  state.counters["render_s"] = stages.render / n;
+  state.counters["vision_s"] = stages.vision / n;
+  state.counters["reasoning_s"] = stages.reasoning / n;
+  state.counters["other_s"] = (wall - stages.total()) / n;  // the monitor's glue, truth reads
+  state.counters["total_s"] = wall / n;
+  state.counters["raw_step_s"] = raw_step / n;
+  state.counters["raw_render_s"] = raw_render / n;
+  state.counters["ratio"] = wall / (raw_step + raw_render);
+  state.counters["steps"] = steps / n;
+  state.counters["frames"] = frames / n;
+  state.counters["tasks"] = tasks / n;
+}
+BENCHMARK(BM_ClosedLoopPhysics)
+    ->Iterations(1)
+    ->Repetitions(5)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();  // llvmpipe rasterises on worker threads
+
+// Whole runs of the monitor over the model world, one seed each.
+void BM_ClosedLoopModelWorld(benchmark::State& state) {
+  const fixtures::ClosedLoop& loop = expressPallet();
+  const FailureModel injected = FailureModel::fromSpec(loop.d, loop.s.injected());
+  uint64_t seed = 0;
+  double tasks = 0;
+  for (auto _ : state) {
+    controller::ModelWorld world(loop.d, injected, loop.initial, ++seed);
+    const controller::RunResult r = loop.run(world);
+    tasks += r.tasks.size();
+    benchmark::DoNotOptimize(r.stop);
+  }
+  state.counters["runs/s"] = benchmark::Counter(state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["tasks"] = tasks / state.iterations();
+}
+BENCHMARK(BM_ClosedLoopModelWorld)->Iterations(2000)->Repetitions(5)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace pegaso
+
+BENCHMARK_MAIN();
