@@ -39,7 +39,8 @@ std::string summaryText(const std::filesystem::path& dir, const nlohmann::ordere
     << "goal rate " << wilson(j["goal_rate"]) << "\n"
     << "state accuracy " << wilson(j["state_accuracy"]) << "\n"
     << "history accuracy " << wilson(j["history_accuracy"]) << ", optimal "
-    << wilson(j["optimal_history_accuracy"]) << "\n"
+    << wilson(j["optimal_history_accuracy"]) << " (believed model), "
+    << wilson(j["optimal_history_accuracy_true_model"]) << " (injection model)\n"
     << j["tasks"].get<int64_t>() << " tasks, " << j["unexplained"]["tasks"].get<int64_t>()
     << " unexplained, " << j["mismatches"]["count"].get<int64_t>() << " mismatches, "
     << j["sim_faults"]["runs"].get<int64_t>() << " sim faults; " << rate << " runs/s\n";

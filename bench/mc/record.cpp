@@ -15,6 +15,7 @@ Json taskJson(const TaskResult& t) {
   j["state_correct"] = t.state_correct;
   j["ideal_reached"] = t.ideal_reached;
   j["optimal"] = t.optimal;
+  j["optimal_true_model"] = t.optimal_true;
   j["mismatches"] = t.mismatches;
   return j;
 }
@@ -30,6 +31,7 @@ TaskResult taskFrom(const nlohmann::json& j) {
   t.state_correct = j.at("state_correct").get<bool>();
   t.ideal_reached = j.at("ideal_reached").get<bool>();
   t.optimal = j.at("optimal").get<double>();
+  t.optimal_true = j.at("optimal_true_model").get<double>();
   t.mismatches = j.at("mismatches").get<int>();
   return t;
 }

@@ -24,7 +24,8 @@ struct TaskResult {
   bool history_correct = false;  // the explanation is the true history
   bool state_correct = false;    // the belief after the task is the true state
   bool ideal_reached = false;    // the ideal outcome's On atoms and Holding hold in truth
-  double optimal = 0;            // the Bayes-optimal history accuracy of the task
+  double optimal = 0;            // the Bayes-optimal history accuracy, believed model
+  double optimal_true = 0;       // the same under the injection model (the true one)
   int mismatches = 0;            // realisation mismatches during the task
 };
 

@@ -19,6 +19,7 @@ void Summary::Accuracy::add(const TaskResult& t) {
   state.add(t.state_correct);
   history.add(t.history_correct);
   optimal.add(t.optimal);
+  optimal_true.add(t.optimal_true);
 }
 
 void Summary::Accuracy::into(Json& j) const {
@@ -26,6 +27,7 @@ void Summary::Accuracy::into(Json& j) const {
   j["state_accuracy"] = mc::toJson(state.interval());
   j["history_accuracy"] = mc::toJson(history.interval());
   j["optimal_history_accuracy"] = mc::toJson(optimal.interval());
+  j["optimal_history_accuracy_true_model"] = mc::toJson(optimal_true.interval());
 }
 
 void Summary::add(const RunRecord& r) {

@@ -38,7 +38,7 @@ class Summary {
 
  private:
   struct Accuracy {
-    Proportion state, history, optimal;
+    Proportion state, history, optimal, optimal_true;
     void add(const TaskResult& t);
     void into(nlohmann::ordered_json& j) const;
   };

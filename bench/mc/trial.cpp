@@ -46,6 +46,7 @@ Trial::Trial(const ScenarioFile& s, WorldFactory factory)
       goal_(golog::Goal::fromScenario(d_, s)),
       model_(FailureModel::fromSpec(d_, s.model)),
       injection_(FailureModel::fromSpec(d_, s.injected())),
+      injects_model_(s.injected() == s.model),
       initial_(State::initial(d_, s)),
       monitor_(d_, lib_, goal_, model_,
                controller::MonitorSettings::fromSpec(s.controller, s.model)),
@@ -62,7 +63,12 @@ TaskResult Trial::score(const controller::TaskRecord& t, const Truth& before,
   r.history_correct = t.diagnosis.consistent && t.diagnosis.best.event == truth;
   r.state_correct = t.believed_after == now.state;
   r.ideal_reached = idealGoal(d_, t.chosen.ideal)(now.state);
-  r.optimal = optimalHistoryAccuracy(d_, model_, Belief::known(t.believed_before), t.chosen.trace);
+  const Belief belief = Belief::known(t.believed_before);
+  r.optimal = optimalHistoryAccuracy(d_, model_, belief, t.chosen.trace);
+  // What a diagnoser that knew the true model would get: the injection
+  // model as the prior and in the diagnosis (docs/design.md, "Monte Carlo").
+  r.optimal_true =
+      injects_model_ ? r.optimal : optimalHistoryAccuracy(d_, injection_, belief, t.chosen.trace);
   r.mismatches = static_cast<int>(now.mismatches.size() - before.mismatches.size());
   return r;
 }

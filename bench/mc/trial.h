@@ -51,6 +51,7 @@ class Trial {
   golog::Library lib_;
   golog::Goal goal_;
   FailureModel model_, injection_;
+  bool injects_model_;  // the injection model is the believed one
   State initial_;
   controller::Monitor monitor_;
   WorldFactory factory_;

@@ -20,6 +20,7 @@ RunRecord sample() {
   t.diagnosed_history = t.true_history;
   t.history_correct = true;
   t.optimal = 0.1 + 0.2;
+  t.optimal_true = 0.7 / 3;
   t.mismatches = 2;
   r.tasks.push_back(t);
   t.diagnosed_history.reset();
@@ -44,6 +45,7 @@ TEST(RunRecord, RoundTripsThroughItsLine) {
   EXPECT_EQ(back.tasks.size(), 2u);
   EXPECT_FALSE(back.tasks[1].diagnosed_history.has_value());
   EXPECT_EQ(back.tasks[0].optimal, 0.1 + 0.2);  // doubles exactly
+  EXPECT_EQ(back.tasks[0].optimal_true, 0.7 / 3);
   EXPECT_EQ(back.injected[static_cast<int>(Kind::kFall)].observed, 3);
   EXPECT_EQ(back.sim_fault, r.sim_fault);
   EXPECT_EQ(back.seconds.reasoning, 1e-7);

@@ -18,6 +18,7 @@ TaskResult task(const std::string& name, bool state, bool history, double optima
   t.state_correct = state;
   t.history_correct = history;
   t.optimal = optimal;
+  t.optimal_true = optimal / 2;
   t.ep = ep;
   t.ideal_reached = history;
   if (explained) t.diagnosed_history = std::vector<std::string>{"<1,goTo(p1)>"};
@@ -61,6 +62,9 @@ TEST(Summary, RatesAndAccuracies) {
   EXPECT_DOUBLE_EQ(j["history_accuracy"]["value"].get<double>(), 1.0 / 3);
   EXPECT_NEAR(j["optimal_history_accuracy"]["value"].get<double>(), 0.8, 1e-12);
   EXPECT_EQ(j["optimal_history_accuracy"]["n"], 3);
+  EXPECT_NEAR(j["optimal_history_accuracy_true_model"]["value"].get<double>(), 0.4, 1e-12);
+  EXPECT_NEAR(j["by_task"]["found"]["optimal_history_accuracy_true_model"]["value"].get<double>(),
+              0.4, 1e-12);
   EXPECT_EQ(j["by_task"]["found"]["tasks"], 2);
   EXPECT_DOUBLE_EQ(j["by_task"]["found"]["state_accuracy"]["value"].get<double>(), 0.5);
   EXPECT_EQ(j["by_task"]["build"]["tasks"], 1);

@@ -45,6 +45,26 @@ TEST(Trial, AModelRunIsScoredTaskByTask) {
   EXPECT_EQ(trial.run(3, 12345).tasks.size(), r.tasks.size()) << "one seed, one run";
 }
 
+TEST(Trial, TheTrueModelsOptimumIsTheBelievedOneUnlessTheInjectionDiffers) {
+  const Trial same(pallet(), modelWorldFactory(pallet()));
+  for (const TaskResult& t : same.run(0, 321).tasks) EXPECT_EQ(t.optimal_true, t.optimal);
+  ScenarioFile harder = pallet();
+  harder.injection = harder.model;
+  harder.injection->grasp = {0.5, {}};
+  const Trial mismatched(harder, modelWorldFactory(harder));
+  const RunRecord r = mismatched.run(0, 321);
+  ASSERT_FALSE(r.tasks.empty());
+  int differ = 0;
+  for (const TaskResult& t : r.tasks) {
+    EXPECT_GT(t.optimal_true, 0.0);
+    EXPECT_LE(t.optimal_true, 1.0);
+    differ += t.optimal_true != t.optimal;
+  }
+  // Every task of express_pallet's library grasps once: with grasps failing
+  // half the time its histories' probabilities change.
+  EXPECT_EQ(differ, static_cast<int>(r.tasks.size()));
+}
+
 TEST(Trial, AWorldFaultMidwayKeepsTheTasksBeforeIt) {
   // Every task of express_pallet's library has four actions: the fault at
   // the sixth action ends the second task.
