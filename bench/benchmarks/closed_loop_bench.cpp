@@ -6,10 +6,10 @@
 // it: as many raw mj_step calls as each action stepped, on the same model
 // from the data the action started from, plus a render of every camera from
 // the data of each observation (sim::Renderer::render: scene update, draw,
-// read-back, row flip and metric depth). The wall time of the run is the
-// benchmark's time (copying the data out is taken off it). Then the model world's runs per
-// second (controller/monitor/model_world.h): the same loop with no simulator.
-// Quote the medians of the repetitions.
+// read-back, row flip and metric depth). total_s is the run's wall time less
+// the copying of the data (the Time column includes it). Then the model
+// world's runs per second (controller/monitor/model_world.h): the same loop
+// with no simulator. Quote the medians of the repetitions.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
