@@ -16,8 +16,10 @@ cd "$root"
 # What pegaso needs; the tests and benchmarks need GoogleTest and Google Benchmark too.
 packages=(g++ cmake make pkg-config libmujoco-dev libosmesa6-dev libopencv-dev libfcl-dev
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libspng-dev)
-# report.html's test opens the page in headless Chromium and reads it with python3.
-[ "$mode" = test ] && packages+=(libgtest-dev libgmock-dev libbenchmark-dev chromium python3)
+# report.html's test opens the page in headless Chromium and reads it with python3;
+# bench/slurm's test starts a private Slurm cluster (slurm-wlm, munge).
+[ "$mode" = test ] && packages+=(libgtest-dev libgmock-dev libbenchmark-dev chromium python3
+  slurm-wlm munge)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

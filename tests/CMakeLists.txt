@@ -43,4 +43,10 @@ if(TARGET pegaso)
            COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/report_browser_test.py
                    $<TARGET_FILE:pegaso> ${PROJECT_SOURCE_DIR})
   set_tests_properties(report_browser PROPERTIES LABELS "bench;browser" TIMEOUT 900)
+  # bench/slurm on a private single-node Slurm cluster started in a temporary
+  # folder (bench/quickstart.sh test installs slurm-wlm and munge).
+  add_test(NAME slurm
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/slurm_test.sh
+                   $<TARGET_FILE:pegaso> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(slurm PROPERTIES LABELS "bench;slurm" TIMEOUT 600)
 endif()
