@@ -3,6 +3,7 @@
 // (a weld) or releases.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "sim/world.h"
@@ -22,7 +23,7 @@ struct ArmMotion {
 
 struct TrackingOptions {
   // The reference is updated every this many physics steps.
-  int control_period = 10;
+  int control_period = 2;
   // After the last waypoint, hold until every joint is this close (rad) and
   // this slow (rad/s), for at most max_hold seconds.
   double tolerance = 0.004;
@@ -34,10 +35,22 @@ struct TrackingOptions {
 
 struct TrackingResult {
   int steps = 0;
-  // The largest joint error (rad) when the hold ended.
+  // The largest joint error (rad) when the hold ended, and along the motion
+  // (against the reference at each control update).
   double final_error = 0;
+  double largest_error = 0;
   bool converged = true;
 };
+
+// How fast the executor can drive each arm joint (j1..j7) and still follow
+// its reference: the servo's force limit (assets/arm.xml) must cover the
+// joint's damping at `velocity` (with a fifth in reserve) and its inertia
+// at `acceleration` (with two fifths in reserve for the damping there).
+// The inertia is bounded over a grid of the arm's configurations.
+struct DriveLimits {
+  std::array<double, kArmJoints> velocity{}, acceleration{};
+};
+DriveLimits driveLimits(const mjModel* m);
 
 // Tracks m from the arm's current state (the motion should start there):
 // ctrl = q_ref + (damping dq_ref + M ddq_ref) / kp, the feed-forward of

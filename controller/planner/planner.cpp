@@ -69,6 +69,12 @@ Planner::Planner(const mjModel* m, const Scenario& scenario, PlannerOptions opti
   if (static_cast<int>(o_.places.home.size()) != arm_.dof())
     throw std::invalid_argument("Planner: the home configuration needs one value per arm joint");
   home_ = Eigen::Map<const Eigen::VectorXd>(o_.places.home.data(), arm_.dof());
+  // Motions as fast as the executor can track them, no faster.
+  if (o_.timing.joint_velocity.empty() && o_.timing.joint_acceleration.empty()) {
+    const sim::DriveLimits drive = sim::driveLimits(m);
+    o_.timing.joint_velocity.assign(drive.velocity.begin(), drive.velocity.end());
+    o_.timing.joint_acceleration.assign(drive.acceleration.begin(), drive.acceleration.end());
+  }
   yaw_offset_ = yawOf(toolPose(home_).R) - home_[0];
 }
 

@@ -16,11 +16,26 @@ double minimumJerk(double tau) {
   return tau * tau * tau * (10 - 15 * tau + 6 * tau * tau);
 }
 
+double velocityLimit(const TimingOptions& o, int j) {
+  const auto& v = o.joint_velocity;
+  return j < static_cast<int>(v.size()) ? std::min(o.max_velocity, v[j]) : o.max_velocity;
+}
+
+double accelerationLimit(const TimingOptions& o, int j) {
+  const auto& a = o.joint_acceleration;
+  return j < static_cast<int>(a.size()) ? std::min(o.max_acceleration, a[j]) : o.max_acceleration;
+}
+
 double segmentDuration(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const TimingOptions& o) {
-  double d = (b - a).cwiseAbs().maxCoeff();
   // Peak velocity of a minimum-jerk move is 1.875 d/T, peak acceleration 5.774 d/T^2.
-  return std::max(
-      {o.min_duration, 1.875 * d / o.max_velocity, std::sqrt(5.774 * d / o.max_acceleration)});
+  double T = o.min_duration;
+  for (Eigen::Index j = 0; j < a.size(); ++j) {
+    const double d = std::abs(b[j] - a[j]);
+    const int i = static_cast<int>(j);
+    T = std::max(
+        {T, 1.875 * d / velocityLimit(o, i), std::sqrt(5.774 * d / accelerationLimit(o, i))});
+  }
+  return T;
 }
 
 sim::ArmMotion makeMotion(const std::vector<Eigen::VectorXd>& keys, const TimingOptions& o,
@@ -85,9 +100,17 @@ sim::ArmMotion stopShortAndReturn(const sim::ArmMotion& m, double fraction,
     return q;
   };
   const double stop = std::clamp(fraction, 0.0, 1.0) * arc.back();
-  // One way's duration: a minimum-jerk move of that length.
-  const double T = std::max({o.min_duration, 1.875 * stop / o.max_velocity,
-                             std::sqrt(5.774 * stop / o.max_acceleration)});
+  // One way's duration: a minimum-jerk move of that length, within every
+  // joint's limits, a joint moving at most `share` of the arc's rate.
+  double T = o.min_duration;
+  for (int j = 0; j < static_cast<int>(m.q.front().size()); ++j) {
+    double share = 0;
+    for (size_t i = 1; i < m.q.size() && arc[i - 1] < stop; ++i)
+      if (arc[i] > arc[i - 1])
+        share = std::max(share, std::abs(m.q[i][j] - m.q[i - 1][j]) / (arc[i] - arc[i - 1]));
+    T = std::max({T, 1.875 * stop * share / velocityLimit(o, j),
+                  std::sqrt(5.774 * stop * share / accelerationLimit(o, j))});
+  }
   const int n = std::max(1, static_cast<int>(std::ceil(T / o.sample)));
   sim::ArmMotion out;
   for (int i = 0; i <= 2 * n; ++i) {

@@ -15,11 +15,18 @@ namespace pegaso::controller {
 struct TimingOptions {
   double max_velocity = 3.5;       // rad/s, every joint
   double max_acceleration = 25.0;  // rad/s^2
-  double min_duration = 0.08;      // s, per straight segment
-  double sample = 0.01;            // s between waypoints
+  // Lower limits of single joints (ArmModel order), or empty: what the
+  // executor can track (sim::driveLimits; the Planner fills them).
+  std::vector<double> joint_velocity, joint_acceleration;
+  double min_duration = 0.08;  // s, per straight segment
+  double sample = 0.01;        // s between waypoints
 };
 
-// The duration of a minimum-jerk move from a to b within the limits.
+// Joint j's velocity and acceleration limits.
+double velocityLimit(const TimingOptions& o, int j);
+double accelerationLimit(const TimingOptions& o, int j);
+
+// The duration of a minimum-jerk move from a to b within every joint's limits.
 double segmentDuration(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const TimingOptions& o);
 
 // The minimum-jerk position at phase tau in [0, 1] (0 at a, 1 at b).
