@@ -54,7 +54,10 @@ parse() {
         --out) out=$2 ;;
         --pegaso) pegaso=$2 ;;
         --cpus) cpus=$2 ;;
-        --seed | --world) mc_opts+=("$1" "$2") ;;
+        --seed) [[ $2 =~ ^[0-9]+$ ]] || fail "--seed must be a number, not '$2'" usage
+          mc_opts+=("$1" "$2") ;;
+        --world) [[ $2 == physics || $2 == model ]] || fail "--world is physics or model, not '$2'" usage
+          mc_opts+=("$1" "$2") ;;
         --min-state-accuracy | --min-history-accuracy | --min-goal-rate) merge_opts+=("$1" "$2") ;;
         *) fail "unknown option $1" usage ;;
       esac
