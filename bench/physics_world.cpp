@@ -77,7 +77,7 @@ void PhysicsWorld::execute(const Action& a) {
   ++counts_.actions;
   reports_.push_back(r);
   if (world_.unstable()) throw controller::WorldFault("physics diverged during " + what);
-  if (!r.planned) throw controller::WorldFault("no collision-free path for a motion of " + what);
+  if (!r.planned) throw controller::WorldFault("no path for a motion of " + what);
 }
 
 controller::Observation PhysicsWorld::observe() {

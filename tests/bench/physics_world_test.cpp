@@ -156,7 +156,7 @@ TEST(PhysicsWorld, AMotionWithNoPathIsAWorldFaultNamingTheAction) {
     world.execute(Action::goTo(*world.domain().find("l5")));
     FAIL() << "no fault";
   } catch (const controller::WorldFault& e) {
-    EXPECT_EQ(std::string(e.what()), "no collision-free path for a motion of goTo(l5) (action 1)");
+    EXPECT_EQ(std::string(e.what()), "no path for a motion of goTo(l5) (action 1)");
   }
   EXPECT_FALSE(world.reports().back().planned);
 }
