@@ -3,6 +3,8 @@
 // plans the executor's own motions (sim::ArmMotion).
 #pragma once
 
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <string>
@@ -10,8 +12,8 @@
 
 #include "controller/planner/planner.h"
 #include "reasoning/event.h"
-#include "sim/executor.h"
 #include "reasoning/injector.h"
+#include "sim/executor.h"
 #include "sim/world.h"
 
 namespace pegaso {
@@ -24,6 +26,32 @@ controller::PlannerOptions plannerOptionsFor(const sim::World& w);
 // What the planner needs of the world now: its qpos and the held payload
 // with its weld offset (the payload's body in the gripper's frame).
 controller::PlanningScene planningScene(const sim::World& w);
+
+// The watch: a payload whose centre moved more than kWatchDistance (m), or
+// that turned more than kWatchAngle (rad), during an action whose outcome
+// names it nowhere (the grasped or moved payload, the fallen or shifted one)
+// is a realisation mismatch, whatever the state read from physics says.
+constexpr double kWatchDistance = 0.004;
+constexpr double kWatchAngle = 4 * M_PI / 180;
+
+// A payload body's pose in the world frame.
+struct PayloadPose {
+  std::array<double, 3> position{};
+  std::array<double, 4> quat{1, 0, 0, 0};
+  double distance(const PayloadPose& o) const;
+  double angle(const PayloadPose& o) const;  // of the rotation between the two (rad)
+};
+
+// Every payload's pose now (Domain order).
+std::vector<PayloadPose> payloadPoses(const sim::World& w);
+// The payloads an outcome of a may move: a's payload unless a is a goTo or
+// its failure is forced, and the payload of a fall or shift.
+std::vector<int> explainedMovers(const Action& a, const Outcome& o);
+// The payloads that moved from `before` to `after` beyond the watch's
+// tolerance, but for `explained`.
+std::vector<int> unexplainedMoves(const std::vector<PayloadPose>& before,
+                                  const std::vector<PayloadPose>& after,
+                                  const std::vector<int>& explained);
 
 // One executed action: what was injected, what it cost, and the truth check.
 struct ActionReport {
@@ -38,16 +66,20 @@ struct ActionReport {
   double wall_seconds = 0;
   // sit(trans(true history)) computed by reasoning, and the state read from physics.
   State expected, physical;
-  bool mismatch() const { return !(expected == physical); }
+  // Payloads the watch saw move unexplained (Domain order).
+  std::vector<int> moved;
+  bool mismatch() const { return !(expected == physical) || !moved.empty(); }
 };
 
 // A realisation mismatch: after action `index` the physical state is not
-// the one the true history reaches.
+// the one the true history reaches, or payloads moved that the action's
+// outcome does not name (`moved`, by name).
 struct Mismatch {
   int index = 0;
   std::string action;
   State expected, physical;
   uint64_t seed = 0;
+  std::vector<std::string> moved;
 };
 
 // Executes control actions in a world with injected failures. The world

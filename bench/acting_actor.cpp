@@ -62,6 +62,7 @@ ActionReport Actor::run(const Action& a, const Outcome& o, const State& before) 
   r.action = a;
   r.outcome = o;
   injector_.record(a, o);
+  const std::vector<PayloadPose> poses = payloadPoses(world_);
   // The control action: done, or stopped short and undone; a forced failure does nothing.
   if (!o.forced) {
     auto tp = Clock::now();
@@ -94,12 +95,15 @@ ActionReport Actor::run(const Action& a, const Outcome& o, const State& before) 
   // The truth check.
   r.expected = stateAfter(domain_, initial_, history());
   r.physical = world_.trueState();
+  r.moved = unexplainedMoves(poses, payloadPoses(world_), explainedMovers(a, o));
   r.sim_seconds = r.physics_steps * world_.timestep();
   r.wall_seconds = since(t0);
   if (r.mismatch()) {
     int index = 0;
     for (const Step& s : history()) index += s.control;
-    mismatches_.push_back({index - 1, toString(domain_, a), r.expected, r.physical, seed_});
+    std::vector<std::string> moved;
+    for (int x : r.moved) moved.push_back(domain_.name(x));
+    mismatches_.push_back({index - 1, toString(domain_, a), r.expected, r.physical, seed_, moved});
   }
   return r;
 }

@@ -83,7 +83,8 @@ int exec(const ExecOptions& o) {
                           {"action", m.action},
                           {"expected", toJson(d, m.expected)},
                           {"physical", toJson(d, m.physical)},
-                          {"seed", m.seed}});
+                          {"seed", m.seed},
+                          {"moved", m.moved}});
   nlohmann::json j = {{"scenario", s.name},
                       {"seed", seed},
                       {"plan", toString(d, plan)},
@@ -108,9 +109,13 @@ int exec(const ExecOptions& o) {
        << "history: " << toString(d, actor.history()) << "\n"
        << "state: " << j["state"].dump() << "\n";
   if (actor.mismatches().empty()) text << "mismatches: none\n";
-  for (const Mismatch& m : actor.mismatches())
+  for (const Mismatch& m : actor.mismatches()) {
     text << "mismatch after " << m.action << ": expected " << m.expected.toString(d)
-         << ", physical " << m.physical.toString(d) << "\n";
+         << ", physical " << m.physical.toString(d);
+    for (size_t i = 0; i < m.moved.size(); ++i)
+      text << (i == 0 ? "; moved unexplained: " : ", ") << m.moved[i];
+    text << "\n";
+  }
   if (!o.out.empty() || o.frames) text << "wrote " << (out / "exec.json").string() << "\n";
   std::cout << text.str() << std::flush;
   return kOk;
