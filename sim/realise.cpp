@@ -3,8 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "sim/executor.h"
 #include "reasoning/injector.h"
+#include "sim/executor.h"
 #include "sim/realise_ground.h"
 
 namespace pegaso::sim {

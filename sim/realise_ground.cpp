@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/arm_geometry.h"
 #include "reasoning/injector.h"
+#include "sim/arm_geometry.h"
 
 namespace pegaso::sim {
 
