@@ -128,35 +128,17 @@ void runSection(std::ostream& o, const json& r) {
 
 }  // namespace
 
-std::string escapeHtml(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    const char* ref = c == '&'    ? "&amp;"
-                      : c == '<'  ? "&lt;"
-                      : c == '>'  ? "&gt;"
-                      : c == '"'  ? "&quot;"
-                      : c == '\'' ? "&#39;"
-                                  : nullptr;
-    if (ref)
-      out += ref;
-    else
-      out += c;
-  }
-  return out;
-}
-
 std::string reportHtml(const json& r) {
   std::ostringstream o;
-  o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>pegaso run: "
-    << esc(r["scenario"]) << " (seed " << esc(r["seed"]) << ")</title>\n<style>\n"
-    << html::kStyle << "</style>\n</head>\n<body>\n";
+  o << html::pageStart(
+      "pegaso run: " + html::text(r["scenario"]) + " (seed " + html::text(r["seed"]) + ")",
+      html::kRunStyle);
   summary(o, r);
   timeline(o, r);
   o << "<main>\n";
   for (const json& t : r["tasks"]) taskSection(o, t);
   runSection(o, r);
-  o << "</main>\n</body>\n</html>\n";
+  o << "</main>\n" << html::kPageEnd;
   return o.str();
 }
 

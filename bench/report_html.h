@@ -8,12 +8,12 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "bench/html.h"
+
 namespace pegaso::report {
 
 std::string reportHtml(const nlohmann::json& report);
 
-// `text` with &, <, >, " and ' as character references: safe in element
-// content and in quoted attribute values.
-std::string escapeHtml(const std::string& text);
+using html::escapeHtml;
 
 }  // namespace pegaso::report

@@ -1,31 +1,12 @@
 #include "bench/report_html_parts.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <map>
 #include <vector>
 
-#include "bench/report_html.h"
-
-namespace pegaso::report::html {
+namespace pegaso::html {
 
 using nlohmann::json;
-
-std::string esc(const json& j) {
-  return escapeHtml(j.is_string() ? j.get<std::string>() : j.dump());
-}
-
-std::string fixed(double v, int decimals) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
-std::string number(double v) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 std::string joined(const json& strings, const std::string& separator) {
   std::string out;
@@ -33,19 +14,10 @@ std::string joined(const json& strings, const std::string& separator) {
   return out;
 }
 
-std::string badge(bool ok, const std::string& yes, const std::string& no) {
-  return ok ? "<span class=\"badge ok\">" + yes + "</span>"
-            : "<span class=\"badge bad\">" + no + "</span>";
-}
-
 std::string steps(const json& list) {
   std::string out;
   for (const json& s : list) out += "<span class=\"step\">" + esc(s) + "</span>";
   return out;
-}
-
-std::string row(const std::string& name, const std::string& value) {
-  return "<tr><th>" + escapeHtml(name) + "</th><td>" + value + "</td></tr>\n";
 }
 
 namespace {
@@ -191,4 +163,4 @@ void mismatches(std::ostream& o, const json& list) {
   o << "</ul>\n";
 }
 
-}  // namespace pegaso::report::html
+}  // namespace pegaso::html

@@ -1,26 +1,21 @@
-// The pieces report.html is made of (bench/report_html.h): formatting,
-// the instance, frame, history and state tables, and the style sheet.
-// Each takes the report's JSON and writes escaped HTML.
+// The pieces report.html is made of (bench/report_html.h): the instance,
+// frame, history and state tables, and the page's own style sheet, beside
+// what the pages share (bench/html.h). Each takes the report's JSON and
+// writes escaped HTML.
 #pragma once
 
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
 
-namespace pegaso::report::html {
+#include "bench/html.h"
 
-// The text of a JSON value (a string as it is, anything else as JSON), escaped.
-std::string esc(const nlohmann::json& j);
-std::string fixed(double v, int decimals);
-std::string number(double v);  // six significant digits
+namespace pegaso::html {
+
 // The strings of a JSON array joined by `separator` (not escaped).
 std::string joined(const nlohmann::json& strings, const std::string& separator);
-// A coloured label: `yes` (HTML) when ok, else `no`.
-std::string badge(bool ok, const std::string& yes, const std::string& no);
 // Each step of a history (a JSON array of strings) as a span of class "step".
 std::string steps(const nlohmann::json& list);
-// A row of a two-column table; `value` is HTML.
-std::string row(const std::string& name, const std::string& value);
 
 // The chosen instance of a task (as its JSON has it), the instances it beat
 // and those refused as unsafe, with their EP and expected progress.
@@ -38,6 +33,7 @@ void histories(std::ostream& o, const nlohmann::json& left, const nlohmann::json
 void states(std::ostream& o, const nlohmann::json& believed, const nlohmann::json& truth);
 void mismatches(std::ostream& o, const nlohmann::json& list);
 
-extern const char* const kStyle;
+// The run page's style, after kBaseStyle.
+extern const char* const kRunStyle;
 
-}  // namespace pegaso::report::html
+}  // namespace pegaso::html
