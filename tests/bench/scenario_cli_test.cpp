@@ -87,7 +87,7 @@ TEST(CheckCommand, ResolvedAndJsonTogetherIsAUsageError) {
 }
 
 TEST(CheckCommand, ShippedScenariosPass) {
-  for (const char* name : {"express_pallet", "single", "large"}) {
+  for (const char* name : {"express_pallet", "express_pallet_mismatch", "single", "large"}) {
     SCOPED_TRACE(name);
     std::string file = std::string(PEGASO_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
     ScenarioFile s = loadScenario(file);

@@ -1,5 +1,6 @@
 // The shipped scenarios say what they promise: the paper's express pallet,
-// a single move, and a large world, each goal reachable with the paper's
+// the same with a controller whose model is wrong, a single move, and a
+// large world, each goal reachable with the paper's
 // tasks (docs/task-language.md: unstack, found, build) from the initial state.
 #include <gtest/gtest.h>
 
@@ -137,6 +138,22 @@ TEST(ShippedScenarios, ExpressPalletIsThePapersWorld) {
   }
   EXPECT_GE(parking, 1);
   EXPECT_GT(tasksToGoal(s), 0);
+}
+
+TEST(ShippedScenarios, ExpressPalletMismatchInjectsHarderGraspsThanItBelieves) {
+  const ScenarioFile pallet = shipped("express_pallet"), s = shipped("express_pallet_mismatch");
+  EXPECT_FALSE(s.description.empty());
+  ASSERT_TRUE(s.injection.has_value());
+  ModelSpec harder = pallet.model;
+  harder.grasp = {0.8, {}};  // grasps fail twice as often as believed
+  EXPECT_EQ(*s.injection, harder);
+  // All else is the express pallet's.
+  ScenarioFile same = s;
+  same.file = pallet.file;
+  same.name = pallet.name;
+  same.description = pallet.description;
+  same.injection = pallet.injection;
+  EXPECT_EQ(same, pallet);
 }
 
 TEST(ShippedScenarios, SingleIsOneMove) {

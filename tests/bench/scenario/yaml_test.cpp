@@ -260,7 +260,7 @@ sim: {timestep: 0.001, gravity: [0.1, -0.2, -9.80665]}
 TEST(ScenarioYaml, ResolvedFormRoundTripsWithDefaults) { expectRoundTrip(load(kSimple)); }
 
 TEST(ScenarioYaml, ShippedScenariosRoundTrip) {
-  for (const char* name : {"express_pallet", "single", "large"}) {
+  for (const char* name : {"express_pallet", "express_pallet_mismatch", "single", "large"}) {
     SCOPED_TRACE(name);
     expectRoundTrip(loadScenario(std::string(PEGASO_SOURCE_DIR) + "/scenarios/" + name + ".yaml"));
   }

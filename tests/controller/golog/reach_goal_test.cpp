@@ -42,7 +42,8 @@ TEST_P(ReachGoal, TopRankedInstancesReachTheGoal) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, ReachGoal,
-                         ::testing::Values("express_pallet.yaml", "single.yaml", "large.yaml"),
+                         ::testing::Values("express_pallet.yaml", "express_pallet_mismatch.yaml",
+                                           "single.yaml", "large.yaml"),
                          [](const auto& info) {
                            std::string n = info.param;
                            return n.substr(0, n.find('.'));
@@ -52,7 +53,7 @@ TEST(ReachGoal, EveryShippedScenarioIsCovered) {
   int n = 0;
   for (auto& e : std::filesystem::directory_iterator(std::string(PEGASO_SOURCE_DIR) + "/scenarios"))
     n += e.path().extension() == ".yaml";
-  EXPECT_EQ(n, 3);
+  EXPECT_EQ(n, 4);
 }
 
 }  // namespace
