@@ -127,6 +127,7 @@ int mc(const McOptions& o) {
 
   writeFileAtomic(out / "mc.json", mc::toJson(p).dump(2) + "\n");
   fs::remove(out / "summary.json");  // written again last: its presence says complete
+  fs::remove(out / "report.html");   // and its page after it
   Recorder rec;
   const mc::Timing timing = runRest(out, mc::shardIndices(p.runs, p.shard), p.seed, trials, rec);
   return finishMc(out, rec.summary, p, timing, o.json, gates);

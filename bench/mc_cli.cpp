@@ -3,32 +3,23 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 
 #include "bench/command.h"
+#include "bench/mc_report_html.h"
 #include "bench/output.h"
 #include "reasoning/error.h"
 
 namespace pegaso::cli {
 namespace {
 
-// "0.9812 [0.9793, 0.9830]", or "- (no trials)".
-std::string interval(const mc::Interval& i) {
-  if (!i.value) return "- (none)";
-  char text[64];
-  std::snprintf(text, sizeof text, "%.4f [%.4f, %.4f]", *i.value, i.lo, i.hi);
-  return text;
-}
-
-std::string summaryText(const std::filesystem::path& dir, const nlohmann::ordered_json& j) {
+std::string summaryText(const std::filesystem::path& dir, const nlohmann::ordered_json& j,
+                        bool page) {
   const auto& p = j["mc"];
-  const auto wilson = [&](const nlohmann::ordered_json& w) {
-    mc::Interval i;
-    if (!w["value"].is_null()) i.value = w["value"].get<double>();
-    i.lo = w["lo"].get<double>();
-    i.hi = w["hi"].get<double>();
-    return interval(i);
+  const auto wilson = [](const nlohmann::ordered_json& w) {
+    return mc::toText(mc::intervalFromJson(w));
   };
   char rate[32];
   std::snprintf(rate, sizeof rate, "%.1f", j["timing"]["runs_per_second"].get<double>());
@@ -44,7 +35,25 @@ std::string summaryText(const std::filesystem::path& dir, const nlohmann::ordere
     << j["tasks"].get<int64_t>() << " tasks, " << j["unexplained"]["tasks"].get<int64_t>()
     << " unexplained, " << j["mismatches"]["count"].get<int64_t>() << " mismatches, "
     << j["sim_faults"]["runs"].get<int64_t>() << " sim faults; " << rate << " runs/s\n";
+  if (page) o << "the page: " << (dir / "report.html").string() << "\n";
   return o.str();
+}
+
+// Writes DIR/report.html from the summary; a page that cannot be made (no
+// gnuplot, gnuplot failing, the file not written) leaves none and returns
+// why, on one line: the results are in summary.json whatever happens here.
+std::optional<std::string> writeReport(const std::filesystem::path& dir,
+                                       const nlohmann::ordered_json& j,
+                                       const std::vector<mc::Gate>& gates) {
+  std::error_code ec;
+  std::filesystem::remove(dir / "report.html", ec);
+  try {
+    writeFileAtomic(dir / "report.html", report::mcReportHtml(j, gates, drawMcPlots(j)));
+    return {};
+  } catch (const std::exception& e) {
+    return (dir / "report.html").string() + " not written: " + e.what() +
+           "; runs.jsonl and summary.json are complete";
+  }
 }
 
 }  // namespace
@@ -81,10 +90,12 @@ int finishMc(const std::filesystem::path& dir, const mc::Summary& summary, const
              const mc::Timing& timing, bool json, const std::vector<mc::Gate>& gates) {
   const nlohmann::ordered_json j = summary.toJson(p, timing);
   writeFileAtomic(dir / "summary.json", j.dump(2) + "\n");
-  std::cout << (json ? j.dump() + "\n" : summaryText(dir, j)) << std::flush;
+  const std::optional<std::string> unplotted = writeReport(dir, j, gates);
+  std::cout << (json ? j.dump() + "\n" : summaryText(dir, j, !unplotted)) << std::flush;
   const std::vector<std::string> failed = mc::failedGates(summary, gates);
   for (const std::string& line : failed) std::cerr << "pegaso: " << line << "\n";
-  return failed.empty() ? kOk : kGateFailed;
+  if (unplotted) std::cerr << "pegaso: error: " << *unplotted << "\n";
+  return !failed.empty() ? kGateFailed : unplotted ? kRuntimeFailure : kOk;
 }
 
 }  // namespace pegaso::cli

@@ -1,6 +1,7 @@
 // What `pegaso mc` and `pegaso merge` share (docs/design.md, "Monte Carlo"):
-// the gate options, and finishing an MC's folder: summary.json written last,
-// the summary printed, the gates checked (exit 3 when one fails).
+// the gate options, and finishing an MC's folder: summary.json, then its
+// page report.html, the summary printed, the gates checked (exit 3 when one
+// fails).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -20,9 +21,12 @@ struct GateOptions {
   std::vector<mc::Gate> gates() const;
 };
 
-// Writes DIR/summary.json, prints the summary (its JSON on one line with
-// `json`, else a few lines of text) and one line on stderr per failed gate;
-// returns kGateFailed when a gate failed, else kOk.
+// Writes DIR/summary.json, then DIR/report.html (bench/mc_report_html.h);
+// prints the summary (its JSON on one line with `json`, else a few lines of
+// text and where the page is), one line on stderr per failed gate, and one
+// when the page could not be made (gnuplot missing or failing: no
+// report.html). Returns kGateFailed when a gate failed, else
+// kRuntimeFailure when the page could not be made, else kOk.
 int finishMc(const std::filesystem::path& dir, const mc::Summary& summary, const mc::McParams& p,
              const mc::Timing& timing, bool json, const std::vector<mc::Gate>& gates);
 

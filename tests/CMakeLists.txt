@@ -43,6 +43,12 @@ if(TARGET pegaso)
            COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/report_browser_test.py
                    $<TARGET_FILE:pegaso> ${PROJECT_SOURCE_DIR})
   set_tests_properties(report_browser PROPERTIES LABELS "bench;browser" TIMEOUT 900)
+  # report.html of `pegaso mc` (its plots drawn by gnuplot) on express_pallet
+  # and express_pallet_mismatch, rendered by headless Chromium.
+  add_test(NAME mc_report_browser
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/mc_report_browser_test.py
+                   $<TARGET_FILE:pegaso> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(mc_report_browser PROPERTIES LABELS "bench;browser" TIMEOUT 900)
   # bench/slurm on a private single-node Slurm cluster started in a temporary
   # folder (bench/quickstart.sh test installs slurm-wlm and munge).
   add_test(NAME slurm

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace pegaso::mc {
 
@@ -28,6 +29,22 @@ nlohmann::ordered_json toJson(const Interval& i) {
   j["hi"] = i.hi;
   j["n"] = i.n;
   return j;
+}
+
+Interval intervalFromJson(const nlohmann::ordered_json& j) {
+  Interval i;
+  if (!j.at("value").is_null()) i.value = j.at("value").get<double>();
+  i.lo = j.at("lo").get<double>();
+  i.hi = j.at("hi").get<double>();
+  i.n = j.at("n").get<int64_t>();
+  return i;
+}
+
+std::string toText(const Interval& i) {
+  if (!i.value) return "- (none)";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.4f [%.4f, %.4f]", *i.value, i.lo, i.hi);
+  return text;
 }
 
 }  // namespace pegaso::mc

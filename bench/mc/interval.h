@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <string>
 
 namespace pegaso::mc {
 
@@ -22,6 +23,10 @@ Interval wilson(double k, int64_t n);
 
 // {"value", "lo", "hi", "n"}; value null when n = 0.
 nlohmann::ordered_json toJson(const Interval& i);
+// The interval toJson wrote; throws nlohmann's exceptions for another object.
+Interval intervalFromJson(const nlohmann::ordered_json& j);
+// "0.9812 [0.9793, 0.9830]", or "- (none)" when n = 0.
+std::string toText(const Interval& i);
 
 // A running proportion (or mean of values in [0, 1]).
 struct Proportion {

@@ -41,13 +41,16 @@ inline fs::path testDir(const std::string& what) {
   return dir;
 }
 
-// Runs `pegaso args` (in folder `cwd` when given), capturing stdout, stderr
-// and the exit code.
-inline Result pegaso(const std::string& args, const fs::path& cwd = {}) {
+// Runs `pegaso args` (in folder `cwd` when given, with the environment's
+// `env`, "NAME=value ...", when given), capturing stdout, stderr and the
+// exit code.
+inline Result pegaso(const std::string& args, const fs::path& cwd = {},
+                     const std::string& env = "") {
   fs::path dir = testDir("cli");
   std::string cd = cwd.empty() ? "" : "cd " + shellQuote(cwd.string()) + " && ";
-  std::string cmd = cd + shellQuote(PEGASO_BIN) + " " + args + " >" +
-                    shellQuote((dir / "out").string()) + " 2>" + shellQuote((dir / "err").string());
+  std::string cmd = cd + env + (env.empty() ? "" : " ") + shellQuote(PEGASO_BIN) + " " + args +
+                    " >" + shellQuote((dir / "out").string()) + " 2>" +
+                    shellQuote((dir / "err").string());
   int status = std::system(cmd.c_str());
   Result r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
