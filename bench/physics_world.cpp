@@ -133,18 +133,17 @@ controller::Mismatch toSeamMismatch(const Domain& d, const Mismatch& m) {
     if (held_e != held_p || m.expected.support(x) != m.physical.support(x))
       out.payloads.push_back(d.name(x));
   }
-  for (const std::string& x : m.moved)
+  std::string moved;
+  for (const std::string& x : m.moved) {
+    moved += (moved.empty() ? "" : ", ") + x;
     if (std::find(out.payloads.begin(), out.payloads.end(), x) == out.payloads.end())
       out.payloads.push_back(x);
+  }
   out.message = "after " + m.action + " (action " + std::to_string(m.index + 1) + "): ";
   if (!(m.expected == m.physical))
     out.message += "the true history reaches " + m.expected.toString(d) + ", physics shows " +
-                   m.physical.toString(d);
-  if (!m.moved.empty()) {
-    if (!(m.expected == m.physical)) out.message += "; ";
-    out.message += "moved with no step naming them:";
-    for (const std::string& x : m.moved) out.message += " " + x;
-  }
+                   m.physical.toString(d) + (moved.empty() ? "" : "; ");
+  if (!moved.empty()) out.message += moved + " moved with no step naming them";
   return out;
 }
 

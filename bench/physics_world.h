@@ -117,7 +117,8 @@ class PhysicsWorld : public controller::World {
 };
 
 // A realisation mismatch as the seam reports it: the action, the payloads
-// whose support or grasp differ between the two states, one line saying how.
+// whose support or grasp differ between the two states and those that moved
+// unexplained, one line saying how.
 controller::Mismatch toSeamMismatch(const Domain& d, const Mismatch& m);
 
 }  // namespace pegaso

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/scenario/state_json.h"
 #include "bench/scenario/yaml.h"
 #include "tests/fixtures/closed_loop.h"
 #include "tests/fixtures/paths.h"
@@ -159,6 +160,30 @@ TEST(PhysicsWorld, AMotionWithNoPathIsAWorldFaultNamingTheAction) {
     EXPECT_EQ(std::string(e.what()), "no path for a motion of goTo(l5) (action 1)");
   }
   EXPECT_FALSE(world.reports().back().planned);
+}
+
+TEST(SeamMismatch, NamesThePayloadsThatDifferOrMovedUnexplained) {
+  const Domain d = Domain::fromScenario(expressPallet());
+  Mismatch m;
+  m.index = 2;
+  m.action = "moveTo(p3,l3)";
+  m.expected = parseState(d, R"({"towers": {"l1": ["p1", "p2"], "l2": ["p4", "p5", "p6"],
+                                           "l3": ["p3"]}, "ee": "p3"})",
+                          "expected");
+  m.physical = parseState(d, R"({"towers": {"l1": ["p1", "p2"], "l2": ["p4", "p5"],
+                                           "l3": ["p3"]}, "ground": ["p6"], "ee": "p3"})",
+                          "physical");
+  m.moved = {"p5", "p6"};
+  const controller::Mismatch seam = toSeamMismatch(d, m);
+  EXPECT_EQ(seam.action, "moveTo(p3,l3)");
+  EXPECT_EQ(seam.payloads, (std::vector<std::string>{"p6", "p5"}));
+  EXPECT_EQ(seam.message.find("after moveTo(p3,l3) (action 3): the true history reaches "), 0u)
+      << seam.message;
+  EXPECT_NE(seam.message.find("; p5, p6 moved with no step naming them"), std::string::npos)
+      << seam.message;
+  m.physical = m.expected;
+  EXPECT_EQ(toSeamMismatch(d, m).message,
+            "after moveTo(p3,l3) (action 3): p5, p6 moved with no step naming them");
 }
 
 }  // namespace
