@@ -4,7 +4,16 @@
 #include <cmath>
 #include <cstdio>
 
+#include "bench/mc/json_io.h"
+
 namespace pegaso::mc {
+namespace {
+
+// The keys of an interval's object, in the order written.
+constexpr std::tuple kKeys{Key{"value", &Interval::value}, Key{"lo", &Interval::lo},
+                           Key{"hi", &Interval::hi}, Key{"n", &Interval::n}};
+
+}  // namespace
 
 Interval wilson(double k, int64_t n) {
   Interval i;
@@ -24,19 +33,13 @@ Interval wilson(double k, int64_t n) {
 
 nlohmann::ordered_json toJson(const Interval& i) {
   nlohmann::ordered_json j;
-  j["value"] = i.value ? nlohmann::ordered_json(*i.value) : nlohmann::ordered_json(nullptr);
-  j["lo"] = i.lo;
-  j["hi"] = i.hi;
-  j["n"] = i.n;
+  writeKeys(j, i, kKeys);
   return j;
 }
 
 Interval intervalFromJson(const nlohmann::ordered_json& j) {
   Interval i;
-  if (!j.at("value").is_null()) i.value = j.at("value").get<double>();
-  i.lo = j.at("lo").get<double>();
-  i.hi = j.at("hi").get<double>();
-  i.n = j.at("n").get<int64_t>();
+  readKeys(j, i, kKeys);
   return i;
 }
 

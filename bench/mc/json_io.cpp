@@ -4,8 +4,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "reasoning/error.h"
-
 namespace pegaso::mc {
 
 std::string readBytes(const std::filesystem::path& p) {
@@ -20,15 +18,6 @@ std::string plainMessage(const nlohmann::json::exception& e) {
   const std::string m = e.what();
   const size_t tag = m.find("] ");
   return m.rfind("[json.exception", 0) == 0 && tag != std::string::npos ? m.substr(tag + 2) : m;
-}
-
-nlohmann::json parseJson(const std::string& text, const std::string& what) {
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(what + ": not JSON (a syntax error at character " + std::to_string(e.byte) +
-                     ")");
-  }
 }
 
 }  // namespace pegaso::mc

@@ -24,7 +24,7 @@ Timing shardTiming(const fs::path& dir) {
                      "--resume with its parameters finishes it)");
   try {
     const auto t = parseJson(readBytes(file), file.string()).at("timing");
-    return {t.at("wall_seconds").get<double>(), t.at("runs_per_second").get<double>(), 0};
+    return {field<double>(t, "wall_seconds"), field<double>(t, "runs_per_second"), 0};
   } catch (const nlohmann::json::exception& e) {
     throw InputError(file.string() + ": not the summary of pegaso mc (" + plainMessage(e) + ")");
   }

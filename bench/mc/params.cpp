@@ -19,6 +19,12 @@ void fnv1a(uint64_t& h, const std::string& bytes) {
   }
 }
 
+// The keys of mc.json before "shard", in the order written
+// (docs/scenario-format.md, "Outputs of mc and merge").
+constexpr std::tuple kKeys{Key{"scenario", &McParams::scenario}, Key{"file", &McParams::file},
+                           Key{"hash", &McParams::hash},         Key{"seed", &McParams::seed},
+                           Key{"runs", &McParams::runs},         Key{"world", &McParams::world}};
+
 }  // namespace
 
 bool McParams::sameMc(const McParams& o) const { return difference(*this, o).empty(); }
@@ -35,12 +41,7 @@ std::string contentHash(const ScenarioFile& s) {
 
 nlohmann::ordered_json toJson(const McParams& p) {
   nlohmann::ordered_json j;
-  j["scenario"] = p.scenario;
-  j["file"] = p.file;
-  j["hash"] = p.hash;
-  j["seed"] = p.seed;
-  j["runs"] = p.runs;
-  j["world"] = p.world;
+  writeKeys(j, p, kKeys);
   j["shard"] = p.shard.text();
   return j;
 }
@@ -48,13 +49,8 @@ nlohmann::ordered_json toJson(const McParams& p) {
 McParams paramsFromJson(const nlohmann::json& j, const std::string& what) {
   try {
     McParams p;
-    p.scenario = j.at("scenario").get<std::string>();
-    p.file = j.at("file").get<std::string>();
-    p.hash = j.at("hash").get<std::string>();
-    p.seed = j.at("seed").get<uint64_t>();
-    p.runs = j.at("runs").get<int64_t>();
-    p.world = j.at("world").get<std::string>();
-    p.shard = parseShard(j.at("shard").get<std::string>(), what + ": shard");
+    readKeys(j, p, kKeys);
+    p.shard = parseShard(field<std::string>(j, "shard"), what + ": shard");
     return p;
   } catch (const nlohmann::json::exception& e) {
     throw InputError(what + ": not the parameters of pegaso mc (" + plainMessage(e) + ")");

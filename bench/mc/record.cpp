@@ -1,68 +1,57 @@
 #include "bench/mc/record.h"
 
+#include "bench/mc/json_io.h"
+
 namespace pegaso::mc {
 namespace {
 
 using Json = nlohmann::ordered_json;
 
-Json taskJson(const TaskResult& t) {
+// The keys of each object of a record, in the order written
+// (docs/scenario-format.md, "Outputs of mc and merge").
+constexpr std::tuple kTaskKeys{Key{"task", &TaskResult::task},
+                               Key{"ep", &TaskResult::ep},
+                               Key{"true_history", &TaskResult::true_history},
+                               Key{"diagnosed_history", &TaskResult::diagnosed_history},
+                               Key{"history_correct", &TaskResult::history_correct},
+                               Key{"state_correct", &TaskResult::state_correct},
+                               Key{"ideal_reached", &TaskResult::ideal_reached},
+                               Key{"optimal", &TaskResult::optimal},
+                               Key{"optimal_true_model", &TaskResult::optimal_true},
+                               Key{"mismatches", &TaskResult::mismatches}};
+constexpr std::tuple kTallyKeys{Key{"observed", &Tally::observed},
+                                Key{"expected", &Tally::expected},
+                                Key{"variance", &Tally::variance}};
+constexpr std::tuple kSecondsKeys{
+    Key{"physics", &RunSeconds::physics},     Key{"planning", &RunSeconds::planning},
+    Key{"render", &RunSeconds::render},       Key{"vision", &RunSeconds::vision},
+    Key{"reasoning", &RunSeconds::reasoning}, Key{"total", &RunSeconds::total}};
+// A run's keys before "tasks" and "injected", then those after them but
+// before "seconds".
+constexpr std::tuple kRunHeadKeys{Key{"run", &RunRecord::run}, Key{"seed", &RunRecord::seed},
+                                  Key{"goal_reached", &RunRecord::goal_reached},
+                                  Key{"goal_true", &RunRecord::goal_true},
+                                  Key{"stop_reason", &RunRecord::stop_reason}};
+constexpr std::tuple kRunTailKeys{Key{"mismatches", &RunRecord::mismatches},
+                                  Key{"sim_fault", &RunRecord::sim_fault}};
+
+// An object of `keys` written from s, or s read back from one.
+template <class S, class Keys>
+Json write(const S& s, const Keys& keys) {
   Json j;
-  j["task"] = t.task;
-  j["ep"] = t.ep;
-  j["true_history"] = t.true_history;
-  j["diagnosed_history"] = t.diagnosed_history ? Json(*t.diagnosed_history) : Json(nullptr);
-  j["history_correct"] = t.history_correct;
-  j["state_correct"] = t.state_correct;
-  j["ideal_reached"] = t.ideal_reached;
-  j["optimal"] = t.optimal;
-  j["optimal_true_model"] = t.optimal_true;
-  j["mismatches"] = t.mismatches;
+  writeKeys(j, s, keys);
   return j;
 }
-
-TaskResult taskFrom(const nlohmann::json& j) {
-  TaskResult t;
-  t.task = j.at("task").get<std::string>();
-  t.ep = j.at("ep").get<double>();
-  t.true_history = j.at("true_history").get<std::vector<std::string>>();
-  if (!j.at("diagnosed_history").is_null())
-    t.diagnosed_history = j.at("diagnosed_history").get<std::vector<std::string>>();
-  t.history_correct = j.at("history_correct").get<bool>();
-  t.state_correct = j.at("state_correct").get<bool>();
-  t.ideal_reached = j.at("ideal_reached").get<bool>();
-  t.optimal = j.at("optimal").get<double>();
-  t.optimal_true = j.at("optimal_true_model").get<double>();
-  t.mismatches = j.at("mismatches").get<int>();
-  return t;
-}
-
-}  // namespace
-
-nlohmann::ordered_json toJson(const RunSeconds& s) {
-  Json j;
-  j["physics"] = s.physics;
-  j["planning"] = s.planning;
-  j["render"] = s.render;
-  j["vision"] = s.vision;
-  j["reasoning"] = s.reasoning;
-  j["total"] = s.total;
-  return j;
-}
-
-namespace {
-
-RunSeconds secondsFrom(const nlohmann::json& j) {
-  RunSeconds s;
-  s.physics = j.at("physics").get<double>();
-  s.planning = j.at("planning").get<double>();
-  s.render = j.at("render").get<double>();
-  s.vision = j.at("vision").get<double>();
-  s.reasoning = j.at("reasoning").get<double>();
-  s.total = j.at("total").get<double>();
+template <class S, class Keys>
+S read(const nlohmann::json& j, const Keys& keys) {
+  S s;
+  readKeys(j, s, keys);
   return s;
 }
 
 }  // namespace
+
+nlohmann::ordered_json toJson(const RunSeconds& s) { return write(s, kSecondsKeys); }
 
 const char* kindName(Kind k) {
   switch (k) {
@@ -101,42 +90,26 @@ RunSeconds& RunSeconds::operator+=(const RunSeconds& o) {
 
 std::string toJsonLine(const RunRecord& r) {
   Json j;
-  j["run"] = r.run;
-  j["seed"] = r.seed;
-  j["goal_reached"] = r.goal_reached;
-  j["goal_true"] = r.goal_true;
-  j["stop_reason"] = r.stop_reason;
+  writeKeys(j, r, kRunHeadKeys);
   j["tasks"] = Json::array();
-  for (const TaskResult& t : r.tasks) j["tasks"].push_back(taskJson(t));
+  for (const TaskResult& t : r.tasks) j["tasks"].push_back(write(t, kTaskKeys));
   Json injected;
-  for (int k = 0; k < kKinds; ++k) {
-    const Tally& t = r.injected[k];
-    injected[kindName(static_cast<Kind>(k))] = {
-        {"observed", t.observed}, {"expected", t.expected}, {"variance", t.variance}};
-  }
+  for (int k = 0; k < kKinds; ++k)
+    injected[kindName(static_cast<Kind>(k))] = write(r.injected[k], kTallyKeys);
   j["injected"] = injected;
-  j["mismatches"] = r.mismatches;
-  j["sim_fault"] = r.sim_fault ? Json(*r.sim_fault) : Json(nullptr);
+  writeKeys(j, r, kRunTailKeys);
   j["seconds"] = toJson(r.seconds);
   return j.dump();
 }
 
 RunRecord fromJson(const nlohmann::json& j) {
   RunRecord r;
-  r.run = j.at("run").get<int64_t>();
-  r.seed = j.at("seed").get<uint64_t>();
-  r.goal_reached = j.at("goal_reached").get<bool>();
-  r.goal_true = j.at("goal_true").get<bool>();
-  r.stop_reason = j.at("stop_reason").get<std::string>();
-  for (const auto& t : j.at("tasks")) r.tasks.push_back(taskFrom(t));
-  for (int k = 0; k < kKinds; ++k) {
-    const auto& t = j.at("injected").at(kindName(static_cast<Kind>(k)));
-    r.injected[k] = {t.at("observed").get<int64_t>(), t.at("expected").get<double>(),
-                     t.at("variance").get<double>()};
-  }
-  r.mismatches = j.at("mismatches").get<int>();
-  if (!j.at("sim_fault").is_null()) r.sim_fault = j.at("sim_fault").get<std::string>();
-  r.seconds = secondsFrom(j.at("seconds"));
+  readKeys(j, r, kRunHeadKeys);
+  for (const auto& t : j.at("tasks")) r.tasks.push_back(read<TaskResult>(t, kTaskKeys));
+  for (int k = 0; k < kKinds; ++k)
+    r.injected[k] = read<Tally>(j.at("injected").at(kindName(static_cast<Kind>(k))), kTallyKeys);
+  readKeys(j, r, kRunTailKeys);
+  r.seconds = read<RunSeconds>(j.at("seconds"), kSecondsKeys);
   return r;
 }
 

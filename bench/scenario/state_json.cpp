@@ -4,6 +4,15 @@
 
 namespace pegaso {
 
+nlohmann::json parseJson(const std::string& text, const std::string& what) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(what + ": not JSON (a syntax error at character " + std::to_string(e.byte) +
+                     ")");
+  }
+}
+
 nlohmann::json toJson(const Towers& t) {
   nlohmann::json towers = nlohmann::json::object();
   for (auto& [l, stack] : t.towers) towers[l] = stack;
@@ -55,16 +64,12 @@ Towers towersFromJson(const nlohmann::json& j, const std::string& what) {
 
 namespace {
 
-// The JSON of `text`; InputError("<what>: not JSON ...") naming where it
-// stops parsing, without the parser's own wording.
-nlohmann::json parseJson(const std::string& text, const std::string& what) {
+// parseJson, with what parses but no state can hold (a number past a
+// double's range) as one line too.
+nlohmann::json parseStateJson(const std::string& text, const std::string& what) {
   try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(what + ": not JSON (a syntax error at character " + std::to_string(e.byte) +
-                     ")");
+    return parseJson(text, what);
   } catch (const nlohmann::json::exception&) {
-    // What parses but no state can hold: a number past a double's range.
     throw InputError(what + ": not JSON a state can hold (a number out of range)");
   }
 }
@@ -72,7 +77,7 @@ nlohmann::json parseJson(const std::string& text, const std::string& what) {
 }  // namespace
 
 State parseState(const Domain& d, const std::string& text, const std::string& what) {
-  nlohmann::json j = parseJson(text, what);
+  nlohmann::json j = parseStateJson(text, what);
   try {
     return State::fromTowers(d, towersFromJson(j, what));
   } catch (const InputError& e) {
@@ -82,7 +87,7 @@ State parseState(const Domain& d, const std::string& text, const std::string& wh
 }
 
 GoalState parseGoalState(const Domain& d, const std::string& text, const std::string& what) {
-  const nlohmann::json j = parseJson(text, what);
+  const nlohmann::json j = parseStateJson(text, what);
   auto bad = [&](const std::string& m) { return InputError(what + ": " + m); };
   const Towers t = towersFromJson(j, what);
   GoalState g;

@@ -1,4 +1,5 @@
-// States in the JSON form of docs/scenario-format.md ("States"), with nlohmann::json.
+// States in the JSON form of docs/scenario-format.md ("States"), with nlohmann::json,
+// and the parse of JSON text the bench's readers share (states, the Monte Carlo's files).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -9,6 +10,11 @@
 #include "reasoning/state.h"
 
 namespace pegaso {
+
+// The JSON of `text`; throws InputError("<what>: not JSON (a syntax error at
+// character N)"), without the parser's own wording, when it is not JSON.
+// nlohmann's other errors (a number past a double's range) pass through.
+nlohmann::json parseJson(const std::string& text, const std::string& what);
 
 nlohmann::json toJson(const Towers& t);
 nlohmann::json toJson(const Domain& d, const State& s);
