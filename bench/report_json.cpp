@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "bench/mc/score.h"
+#include "bench/mc/tally.h"
 #include "bench/scenario/state_json.h"
 
 namespace pegaso::report {
@@ -51,12 +53,6 @@ json mismatchesJson(const std::vector<controller::Mismatch>& all, size_t from) {
   return j;
 }
 
-// The steps of `history` from index `from` on.
-Event stepsFrom(const Event& history, size_t from) {
-  return from < history.size() ? Event(history.begin() + static_cast<long>(from), history.end())
-                               : Event{};
-}
-
 json diagnosisJson(const Domain& d, const Diagnosis& g) {
   if (!g.consistent)
     return {{"consistent", false},
@@ -91,7 +87,7 @@ json taskJson(const Domain& d, const RunRecord& r, size_t i) {
   const controller::TaskRecord& t = r.result.tasks[i];
   const controller::Truth& before = i == 0 ? r.start : r.after[i - 1].truth;
   const controller::Truth& now = r.after[i].truth;
-  const Event truth = stepsFrom(now.history, before.history.size());
+  const mc::TaskScore scored = mc::scoreTask(t, before, now);
   StageSeconds seconds = since(now.seconds, before.seconds);
   seconds.reasoning += t.reasoning_seconds;
   return {{"index", t.index},
@@ -103,14 +99,14 @@ json taskJson(const Domain& d, const RunRecord& r, size_t i) {
           {"beaten", instancesJson(d, t.beaten)},
           {"refused", instancesJson(d, t.refused)},
           {"believed_before", toJson(d, t.believed_before)},
-          {"true_history", toStrings(d, truth)},
+          {"true_history", toStrings(d, scored.truth)},
           {"observed_state", t.observation.state ? toJson(d, *t.observation.state) : json(nullptr)},
           {"diagnosis", diagnosisJson(d, t.diagnosis)},
           {"belief_source", controller::beliefSourceName(t.belief_source)},
           {"believed_state", toJson(d, t.believed_after)},
           {"true_state", toJson(d, now.state)},
-          {"history_correct", t.diagnosis.consistent && t.diagnosis.best.event == truth},
-          {"state_correct", t.believed_after == now.state},
+          {"history_correct", scored.history_correct},
+          {"state_correct", scored.state_correct},
           {"mismatches", mismatchesJson(now.mismatches, before.mismatches.size())},
           {"frames", framesJson(r.after[i].frames, r.world == "physics")},
           {"seconds", secondsJson(seconds)}};
@@ -170,7 +166,7 @@ json reportJson(const ScenarioFile& s, const Domain& d, const golog::Goal& goal,
           {"stop_detail", stopDetail(s, d, r.result)},
           {"fault", r.result.stop == controller::StopReason::kSimFault ? json(r.result.fault)
                                                                        : json(nullptr)},
-          {"unfinished_history", toStrings(d, stepsFrom(r.final.history, last.size()))},
+          {"unfinished_history", toStrings(d, mc::stepsFrom(r.final.history, last.size()))},
           {"refused", instancesJson(d, r.result.refused)},
           {"min_safety", s.controller.min_safety},
           {"max_tasks", s.controller.max_tasks},
@@ -180,7 +176,7 @@ json reportJson(const ScenarioFile& s, const Domain& d, const golog::Goal& goal,
           {"tasks", tasks},
           {"accuracy",
            {{"tasks", tasks.size()}, {"history_correct", history_ok}, {"state_correct", state_ok}}},
-          {"true_history", toStrings(d, stepsFrom(r.final.history, r.start.history.size()))},
+          {"true_history", toStrings(d, mc::stepsFrom(r.final.history, r.start.history.size()))},
           {"mismatches", mismatchesJson(r.final.mismatches, r.start.mismatches.size())},
           {"final_true_state", toJson(d, r.final.state)},
           {"final_believed_state", toJson(d, r.result.final_believed)},

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <utility>
 
+#include "bench/mc/score.h"
 #include "bench/mc/tally.h"
 #include "controller/golog/parser.h"
 #include "controller/monitor/model_world.h"
@@ -54,14 +55,14 @@ Trial::Trial(const ScenarioFile& s, WorldFactory factory)
 
 TaskResult Trial::score(const controller::TaskRecord& t, const Truth& before,
                         const Truth& now) const {
-  const Event truth = stepsFrom(now.history, before.history.size());
+  const TaskScore scored = scoreTask(t, before, now);
   TaskResult r;
   r.task = t.chosen.task;
   r.ep = t.chosen.ep;
-  r.true_history = toStrings(d_, truth);
+  r.true_history = toStrings(d_, scored.truth);
   if (t.diagnosis.consistent) r.diagnosed_history = toStrings(d_, t.diagnosis.best.event);
-  r.history_correct = t.diagnosis.consistent && t.diagnosis.best.event == truth;
-  r.state_correct = t.believed_after == now.state;
+  r.history_correct = scored.history_correct;
+  r.state_correct = scored.state_correct;
   r.ideal_reached = idealGoal(d_, t.chosen.ideal)(now.state);
   const Belief belief = Belief::known(t.believed_before);
   r.optimal = optimalHistoryAccuracy(d_, model_, belief, t.chosen.trace);

@@ -1,0 +1,23 @@
+// One task scored against the world's truth (docs/design.md, "Monte Carlo",
+// "Scoring"): its true history, whether the diagnosis found it, whether the
+// belief after it is the true state. The Monte Carlo's records and the
+// report of pegaso run score a task with it alike.
+#pragma once
+
+#include "controller/monitor/monitor.h"
+#include "controller/monitor/world.h"
+#include "reasoning/event.h"
+
+namespace pegaso::mc {
+
+struct TaskScore {
+  Event truth;                   // the world's steps during the task
+  bool history_correct = false;  // the diagnosis' preferred explanation is `truth`
+  bool state_correct = false;    // the belief after the task is the true state
+};
+
+// Task `t`, between the world's truths `before` and `now` (after it).
+TaskScore scoreTask(const controller::TaskRecord& t, const controller::Truth& before,
+                    const controller::Truth& now);
+
+}  // namespace pegaso::mc
