@@ -1,4 +1,5 @@
-// Runs the built `pegaso` as a user does, for the CLI tests of bench/.
+// Runs the built `pegaso` as a user does, for the CLI tests of bench/, which
+// are written inside this namespace to use its pieces unqualified.
 #pragma once
 
 #include <gmock/gmock.h>
@@ -63,7 +64,7 @@ inline Result pegaso(const std::string& args, const fs::path& cwd = {},
 // Bad input as docs/design.md has it: exit 2, one line on stderr starting
 // "pegaso: " and containing `what`, nothing on stdout.
 inline void expectInputError(const Result& r, const std::string& what) {
-  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_EQ(r.out, "");
   EXPECT_THAT(r.err, ::testing::StartsWith("pegaso: "));
   EXPECT_THAT(r.err, ::testing::HasSubstr(what));

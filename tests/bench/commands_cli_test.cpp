@@ -15,16 +15,11 @@
 #include "reasoning/expected_probability.h"
 #include "tests/bench/cli_runner.h"
 
-namespace pegaso {
+namespace pegaso::testing_cli {
 namespace {
 
-namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
-using testing_cli::expectInputError;
-using testing_cli::pegaso;
-using testing_cli::Result;
-using testing_cli::shellQuote;
 
 const std::string kScenario = std::string(PEGASO_SOURCE_DIR) + "/scenarios/express_pallet.yaml";
 // express_pallet: l1: [p1, p2, p3], l2: [p4, p5, p6]; p3 is clear.
@@ -136,7 +131,7 @@ TEST(TasksCommand, RanksByProgressThenEp) {
 
 TEST(PerceiveCommand, TheInitialSceneIsSeenAsItIs) {
   World w;
-  fs::path out = testing_cli::testDir("perceive") / "out";
+  fs::path out = testDir("perceive") / "out";
   auto j = jsonOf(pegaso(run("perceive", "--json --out " + shellQuote(out.string()))));
   EXPECT_EQ(j["detections"], w.s.payloads.size());
   EXPECT_EQ(j["state"], toJson(w.d, w.s0));
@@ -165,7 +160,7 @@ TEST(ExecCommand, TheHistoryExplainsTheTrueState) {
 }
 
 TEST(ExecCommand, FramesAfterEachAction) {
-  fs::path out = testing_cli::testDir("exec") / "out";
+  fs::path out = testDir("exec") / "out";
   auto j = jsonOf(pegaso(run(
       "exec", "--plan 'goTo(p3); goTo(l0)' --frames --json --out " + shellQuote(out.string()))));
   EXPECT_EQ(j["frames"], nlohmann::json({"frames/01_top.png", "frames/01_side.png",
@@ -176,7 +171,7 @@ TEST(ExecCommand, FramesAfterEachAction) {
 }
 
 TEST(ExecCommand, ABadPlanWritesNothing) {
-  fs::path out = testing_cli::testDir("exec") / "out";
+  fs::path out = testDir("exec") / "out";
   expectInputError(
       pegaso(run("exec", "--plan 'grasp(p3,p1)' --frames --out " + shellQuote(out.string()))),
       "grasp takes 1 argument");
@@ -185,4 +180,4 @@ TEST(ExecCommand, ABadPlanWritesNothing) {
 }
 
 }  // namespace
-}  // namespace pegaso
+}  // namespace pegaso::testing_cli

@@ -15,15 +15,11 @@
 #include "reasoning/expected_probability.h"
 #include "tests/bench/cli_runner.h"
 
-namespace pegaso {
+namespace pegaso::testing_cli {
 namespace {
 
-namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
-using testing_cli::pegaso;
-using testing_cli::Result;
-using testing_cli::shellQuote;
 
 constexpr int kPayloads = 32, kLandmarks = 12, kTowers = 6;
 
@@ -73,7 +69,7 @@ std::string bigPlan(int actions) {
 
 // The scenario written to a fresh folder (removed at the end), and loaded.
 struct Big {
-  fs::path dir = testing_cli::testDir("budget");
+  fs::path dir = testDir("budget");
   fs::path file = dir / "big.yaml";
   ScenarioFile s = (std::ofstream(file) << bigScenario(), loadScenario(file));
   Domain d = Domain::fromScenario(s);
@@ -129,4 +125,4 @@ TEST(EpBudget, ASmallerPlanKeepsItsLeafCount) {
 }
 
 }  // namespace
-}  // namespace pegaso
+}  // namespace pegaso::testing_cli

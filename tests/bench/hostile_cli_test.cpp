@@ -13,43 +13,28 @@
 
 #include "tests/bench/cli_runner.h"
 
-namespace pegaso {
+namespace pegaso::testing_cli {
 namespace {
 
-namespace fs = std::filesystem;
 using ::testing::HasSubstr;
-using ::testing::StartsWith;
-using testing_cli::pegaso;
-using testing_cli::Result;
-using testing_cli::shellQuote;
 
 const std::string kScenario = std::string(PEGASO_SOURCE_DIR) + "/scenarios/express_pallet.yaml";
 const std::string kPick = "goTo(p3); grasp(p3); moveTo(p3,l3)";
-
-// Exit 2, one line on stderr starting "pegaso: " and containing `what`,
-// nothing on stdout.
-void expectRejected(const Result& r, const std::string& what) {
-  EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_EQ(r.out, "");
-  EXPECT_THAT(r.err, StartsWith("pegaso: "));
-  EXPECT_THAT(r.err, HasSubstr(what));
-  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
-}
 
 std::string ep(const std::string& args) {
   return "ep " + shellQuote(kScenario) + " --plan " + shellQuote(kPick) + " " + args;
 }
 
 TEST(UsageErrors, AreOneLineInTheProjectsVoice) {
-  expectRejected(pegaso("check"), "check: SCENARIO is required");
-  expectRejected(pegaso("ep " + shellQuote(kScenario)), "ep: --plan is required");
-  expectRejected(pegaso(""), "pegaso --help");
-  expectRejected(pegaso("frobnicate"), "subcommand");
-  expectRejected(pegaso("check " + shellQuote(kScenario) + " --no-such-flag"), "--no-such-flag");
-  expectRejected(pegaso("diagnose " + shellQuote(kScenario) +
-                        " --plan 'goTo(p3)' --observed x "
-                        "--alternatives 99"),
-                 "--alternatives");
+  expectInputError(pegaso("check"), "check: SCENARIO is required");
+  expectInputError(pegaso("ep " + shellQuote(kScenario)), "ep: --plan is required");
+  expectInputError(pegaso(""), "pegaso --help");
+  expectInputError(pegaso("frobnicate"), "subcommand");
+  expectInputError(pegaso("check " + shellQuote(kScenario) + " --no-such-flag"), "--no-such-flag");
+  expectInputError(pegaso("diagnose " + shellQuote(kScenario) +
+                          " --plan 'goTo(p3)' --observed x "
+                          "--alternatives 99"),
+                   "--alternatives");
   // --help still prints the help, and exits 0.
   Result help = pegaso("check --help");
   EXPECT_EQ(help.code, 0);
@@ -60,15 +45,16 @@ TEST(SeedErrors, OnlyDigitsWithinSixtyFourBits) {
   for (const char* seed : {"-1", "99999999999999999999999", "18446744073709551616", "", " 7", "+7",
                            "0x10", "7.0", "1e3", "7 "}) {
     SCOPED_TRACE(seed);
-    fs::path out = testing_cli::testDir("seed") / "out";
-    expectRejected(pegaso("run " + shellQuote(kScenario) + " --seed " + shellQuote(seed) +
-                          " --out " + shellQuote(out.string())),
-                   "--seed: expected a decimal integer in [0, 18446744073709551615]");
+    fs::path out = testDir("seed") / "out";
+    expectInputError(pegaso("run " + shellQuote(kScenario) + " --seed " + shellQuote(seed) +
+                            " --out " + shellQuote(out.string())),
+                     "--seed: expected a decimal integer in [0, 18446744073709551615]");
     EXPECT_FALSE(fs::exists(out));
     fs::remove_all(out.parent_path());
   }
-  expectRejected(pegaso("perceive " + shellQuote(kScenario) + " --seed -5"), "--seed");
-  expectRejected(pegaso("exec " + shellQuote(kScenario) + " --plan 'goTo(p3)' --seed x"), "--seed");
+  expectInputError(pegaso("perceive " + shellQuote(kScenario) + " --seed -5"), "--seed");
+  expectInputError(pegaso("exec " + shellQuote(kScenario) + " --plan 'goTo(p3)' --seed x"),
+                   "--seed");
 }
 
 TEST(SeedErrors, TheLargestSeedIsAccepted) {
@@ -76,51 +62,53 @@ TEST(SeedErrors, TheLargestSeedIsAccepted) {
   // folder is refused, after the seed was read).
   Result r =
       pegaso("run " + shellQuote(kScenario) + " --seed 18446744073709551615 --out /dev/null");
-  expectRejected(r, "--out: /dev/null exists and is not a folder");
+  expectInputError(r, "--out: /dev/null exists and is not a folder");
 }
 
 TEST(PlanErrors, APlanIsOneLine) {
   Result r = pegaso("ep " + shellQuote(kScenario) + " --plan " +
                     shellQuote("goTo(p3);\ngrasp(p3)\nmoveTo(p3,l3)"));
-  expectRejected(r, "--plan: a line break at character 10");
-  expectRejected(pegaso("diagnose " + shellQuote(kScenario) + " --plan " +
-                        shellQuote("goTo(p3)\n") + " --observed '{}'"),
-                 "--plan: a line break");
+  expectInputError(r, "--plan: a line break at character 10");
+  expectInputError(pegaso("diagnose " + shellQuote(kScenario) + " --plan " +
+                          shellQuote("goTo(p3)\n") + " --observed '{}'"),
+                   "--plan: a line break");
 }
 
 TEST(JsonErrors, SayWhereWithoutTheParsersWords) {
   Result goal = pegaso(ep("--goal '{\"towers\": '"));
-  expectRejected(goal, "--goal: not JSON (a syntax error at character");
+  expectInputError(goal, "--goal: not JSON (a syntax error at character");
   EXPECT_THAT(goal.err, ::testing::Not(HasSubstr("json.exception")));
   Result seen =
       pegaso("diagnose " + shellQuote(kScenario) + " --plan 'goTo(p3)' --observed '{bad'");
-  expectRejected(seen, "--observed: not JSON (a syntax error at character 2)");
+  expectInputError(seen, "--observed: not JSON (a syntax error at character 2)");
   EXPECT_THAT(seen.err, ::testing::Not(HasSubstr("json.exception")));
   // JSON whose number no double holds.
   Result huge = pegaso(ep("--goal '{\"towers\": {\"l3\": [\"p3\"]}, \"x\": 3E3888}'"));
-  expectRejected(huge, "--goal: not JSON a state can hold (a number out of range)");
+  expectInputError(huge, "--goal: not JSON a state can hold (a number out of range)");
 }
 
 TEST(GoalErrors, AFormulaPastTheEvaluationBudgetIsTheGoalsFault) {
   std::string f;
   for (int i = 0; i < 10; ++i) f += "forall x" + std::to_string(i) + " in Place: ";
-  expectRejected(pegaso(ep("--goal " + shellQuote(f + "true"))),
-                 "--goal: column 1: evaluation budget exceeded");
+  expectInputError(pegaso(ep("--goal " + shellQuote(f + "true"))),
+                   "--goal: column 1: evaluation budget exceeded");
 }
 
 TEST(GoalStates, PassTheChecksOfAState) {
-  expectRejected(pegaso(ep("--goal '{\"towers\": {\"l3\": [\"p3\",\"p3\"]}}'")),
-                 "--goal: payload 'p3' appears twice");
-  expectRejected(pegaso(ep("--goal '{\"towers\": {\"l3\": [\"p3\"]}, \"holding\": \"p3\"}'")),
-                 "--goal: payload 'p3' appears twice");
-  expectRejected(pegaso(ep("--goal '{\"towers\": {\"l9\": [\"p3\"]}}'")), "'l9' is not a landmark");
-  expectRejected(pegaso(ep("--goal '{\"towers\": {\"l3\": [\"p9\"]}}'")), "'p9' is not a payload");
-  expectRejected(pegaso(ep("--goal '{\"holding\": \"l3\"}'")), "'l3' is not a payload");
-  expectRejected(pegaso(ep("--goal '{\"towers\": {\"l3\": []}}'")), "the tower on 'l3' is empty");
-  expectRejected(pegaso(ep("--goal '{\"ee\": \"ground\"}'")), "ee 'ground'");
-  expectRejected(pegaso(ep("--goal '{}'")), "at least one payload");
-  expectRejected(pegaso(ep("--goal '{\"colour\": 1}'")), "unknown key 'colour'");
-  expectRejected(pegaso(ep("--goal ' '")), "--goal: empty");
+  expectInputError(pegaso(ep("--goal '{\"towers\": {\"l3\": [\"p3\",\"p3\"]}}'")),
+                   "--goal: payload 'p3' appears twice");
+  expectInputError(pegaso(ep("--goal '{\"towers\": {\"l3\": [\"p3\"]}, \"holding\": \"p3\"}'")),
+                   "--goal: payload 'p3' appears twice");
+  expectInputError(pegaso(ep("--goal '{\"towers\": {\"l9\": [\"p3\"]}}'")),
+                   "'l9' is not a landmark");
+  expectInputError(pegaso(ep("--goal '{\"towers\": {\"l3\": [\"p9\"]}}'")),
+                   "'p9' is not a payload");
+  expectInputError(pegaso(ep("--goal '{\"holding\": \"l3\"}'")), "'l3' is not a payload");
+  expectInputError(pegaso(ep("--goal '{\"towers\": {\"l3\": []}}'")), "the tower on 'l3' is empty");
+  expectInputError(pegaso(ep("--goal '{\"ee\": \"ground\"}'")), "ee 'ground'");
+  expectInputError(pegaso(ep("--goal '{}'")), "at least one payload");
+  expectInputError(pegaso(ep("--goal '{\"colour\": 1}'")), "unknown key 'colour'");
+  expectInputError(pegaso(ep("--goal ' '")), "--goal: empty");
 }
 
 TEST(GoalStates, HoldingIsPartOfTheGoal) {
@@ -140,7 +128,7 @@ TEST(GoalStates, HoldingIsPartOfTheGoal) {
 
 // Each unwritable --out is refused before the run, and nothing is written.
 TEST(OutputFolders, AnUnwritableOutIsRefusedBeforeTheRun) {
-  fs::path dir = testing_cli::testDir("out");
+  fs::path dir = testDir("out");
   fs::path file = dir / "a_file";
   std::ofstream(file) << "keep";
   for (const auto& [out, what] : std::vector<std::pair<std::string, std::string>>{
@@ -149,14 +137,16 @@ TEST(OutputFolders, AnUnwritableOutIsRefusedBeforeTheRun) {
            {(file / "sub").string(), file.string() + " is not a folder"},
            {(file / "sub" / "deeper").string(), file.string() + " is not a folder"}}) {
     SCOPED_TRACE(out);
-    expectRejected(pegaso("run " + shellQuote(kScenario) + " --out " + shellQuote(out)), "--out: ");
-    expectRejected(pegaso("run " + shellQuote(kScenario) + " --out " + shellQuote(out)), what);
-    expectRejected(
+    expectInputError(pegaso("run " + shellQuote(kScenario) + " --out " + shellQuote(out)),
+                     "--out: ");
+    expectInputError(pegaso("run " + shellQuote(kScenario) + " --out " + shellQuote(out)), what);
+    expectInputError(
         pegaso("exec " + shellQuote(kScenario) + " --plan 'goTo(p3)' --out " + shellQuote(out)),
         what);
-    expectRejected(pegaso("perceive " + shellQuote(kScenario) + " --out " + shellQuote(out)), what);
+    expectInputError(pegaso("perceive " + shellQuote(kScenario) + " --out " + shellQuote(out)),
+                     what);
   }
-  EXPECT_EQ(testing_cli::readAll(file), "keep");
+  EXPECT_EQ(readAll(file), "keep");
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
   fs::remove_all(dir);
 }
@@ -165,12 +155,12 @@ TEST(OutputFolders, AnUnwritableOutIsRefusedBeforeTheRun) {
 // and run writes nothing, neither in out/ nor beside it.
 TEST(OutputFolders, NoNameLeadsOutOfTheOutputFolder) {
   const std::string data = std::string(PEGASO_SOURCE_DIR) + "/tests/bench/scenario/data/";
-  fs::path dir = testing_cli::testDir("name");
+  fs::path dir = testDir("name");
   for (const char* bad : {"name_escapes", "name_dot", "name_absolute"}) {
     SCOPED_TRACE(bad);
     const std::string file = data + bad + ".yaml";
-    expectRejected(pegaso("check " + shellQuote(file)), "is not a scenario name");
-    expectRejected(pegaso("run " + shellQuote(file), dir), "is not a scenario name");
+    expectInputError(pegaso("check " + shellQuote(file)), "is not a scenario name");
+    expectInputError(pegaso("run " + shellQuote(file), dir), "is not a scenario name");
   }
   EXPECT_TRUE(fs::is_empty(dir));
   EXPECT_FALSE(fs::exists("/tmp/escaped"));
@@ -178,4 +168,4 @@ TEST(OutputFolders, NoNameLeadsOutOfTheOutputFolder) {
 }
 
 }  // namespace
-}  // namespace pegaso
+}  // namespace pegaso::testing_cli

@@ -20,16 +20,10 @@
 
 #include "tests/bench/cli_runner.h"
 
-namespace pegaso {
+namespace pegaso::testing_cli {
 namespace {
 
-namespace fs = std::filesystem;
 using ::testing::HasSubstr;
-using ::testing::StartsWith;
-using testing_cli::pegaso;
-using testing_cli::readAll;
-using testing_cli::Result;
-using testing_cli::shellQuote;
 
 const std::string kPallet = std::string(PEGASO_SOURCE_DIR) + "/scenarios/express_pallet.yaml";
 const std::string kSingle = std::string(PEGASO_SOURCE_DIR) + "/scenarios/single.yaml";
@@ -65,16 +59,8 @@ void expectOk(const Result& r) {
   EXPECT_EQ(r.err, "") << "no progress bar when stderr is no terminal";
 }
 
-void expectRefused(const Result& r, const std::string& what) {
-  EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_EQ(r.out, "");
-  EXPECT_THAT(r.err, StartsWith("pegaso: "));
-  EXPECT_THAT(r.err, HasSubstr(what));
-  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
-}
-
 TEST(McCommand, JobsChangeNothingButTiming) {
-  const fs::path dir = testing_cli::testDir("mc_jobs");
+  const fs::path dir = testDir("mc_jobs");
   expectOk(pegaso(mc(kPallet, dir / "one", "--runs 300 --jobs 1")));
   expectOk(pegaso(mc(kPallet, dir / "two", "--runs 300 --jobs 2")));
   const auto one = runsWithoutSeconds(dir / "one");
@@ -90,7 +76,7 @@ TEST(McCommand, JobsChangeNothingButTiming) {
 }
 
 TEST(McCommand, JsonPrintsTheSummary) {
-  const fs::path dir = testing_cli::testDir("mc_json");
+  const fs::path dir = testDir("mc_json");
   const Result r = pegaso(mc(kSingle, dir, "--runs 50 --json"));
   expectOk(r);
   EXPECT_EQ(nlohmann::json::parse(r.out), nlohmann::json::parse(readAll(dir / "summary.json")));
@@ -99,7 +85,7 @@ TEST(McCommand, JsonPrintsTheSummary) {
 }
 
 TEST(McCommand, AFailedGateExitsThreeNamingItAndStillWrites) {
-  const fs::path dir = testing_cli::testDir("mc_gate");
+  const fs::path dir = testDir("mc_gate");
   // The history accuracy of express_pallet's map diagnosis is about 0.92;
   // no rate reaches 1.01.
   const Result r = pegaso(mc(kPallet, dir / "fail",
@@ -127,7 +113,7 @@ size_t lineCount(const fs::path& file) {
 }
 
 TEST(McCommand, AKilledMcResumesToTheUninterruptedResults) {
-  const fs::path dir = testing_cli::testDir("mc_resume");
+  const fs::path dir = testDir("mc_resume");
   const fs::path killed = dir / "killed";
   const pid_t child = fork();
   ASSERT_GE(child, 0);
@@ -167,7 +153,7 @@ TEST(McCommand, AKilledMcResumesToTheUninterruptedResults) {
 }
 
 TEST(McCommand, ShardsMergeToTheUnshardedMc) {
-  const fs::path dir = testing_cli::testDir("mc_shards");
+  const fs::path dir = testDir("mc_shards");
   expectOk(pegaso(mc(kPallet, dir / "all", "--runs 90 --jobs 2")));
   std::string shards;
   for (int k = 1; k <= 3; ++k) {
@@ -182,24 +168,24 @@ TEST(McCommand, ShardsMergeToTheUnshardedMc) {
   EXPECT_EQ(summaryWithoutTiming(dir / "merged"), summaryWithoutTiming(dir / "all"));
   EXPECT_EQ(readAll(dir / "merged" / "mc.json"), readAll(dir / "all" / "mc.json"));
   // OUT is never overwritten; a missing shard is refused.
-  expectRefused(pegaso("merge " + shellQuote((dir / "merged").string()) + " " + shards),
-                "OUT already holds the runs of a Monte Carlo");
-  expectRefused(pegaso("merge " + shellQuote((dir / "part").string()) + " " +
-                       shellQuote((dir / "shard1").string())),
-                "shard 2/3 is missing");
+  expectInputError(pegaso("merge " + shellQuote((dir / "merged").string()) + " " + shards),
+                   "OUT already holds the runs of a Monte Carlo");
+  expectInputError(pegaso("merge " + shellQuote((dir / "part").string()) + " " +
+                          shellQuote((dir / "shard1").string())),
+                   "shard 2/3 is missing");
   EXPECT_FALSE(fs::exists(dir / "part" / "runs.jsonl"));
   fs::remove_all(dir);
 }
 
 TEST(McCommand, RefusesToOverwriteOrToResumeAnotherMc) {
-  const fs::path dir = testing_cli::testDir("mc_refuse");
+  const fs::path dir = testDir("mc_refuse");
   expectOk(pegaso(mc(kSingle, dir, "--runs 5")));
   const std::string runs = readAll(dir / "runs.jsonl");
-  expectRefused(pegaso(mc(kSingle, dir, "--runs 5")),
-                "already holds the runs of a Monte Carlo; continue it with --resume");
-  expectRefused(pegaso(mc(kSingle, dir, "--runs 5 --seed 8 --resume")),
-                "holds another Monte Carlo (seed 1, not 8 as asked)");
-  expectRefused(pegaso(mc(kPallet, dir, "--runs 5 --resume")), "holds another Monte Carlo");
+  expectInputError(pegaso(mc(kSingle, dir, "--runs 5")),
+                   "already holds the runs of a Monte Carlo; continue it with --resume");
+  expectInputError(pegaso(mc(kSingle, dir, "--runs 5 --seed 8 --resume")),
+                   "holds another Monte Carlo (seed 1, not 8 as asked)");
+  expectInputError(pegaso(mc(kPallet, dir, "--runs 5 --resume")), "holds another Monte Carlo");
   EXPECT_EQ(readAll(dir / "runs.jsonl"), runs);
   expectOk(pegaso(mc(kSingle, dir, "--runs 5 --resume")));  // complete: nothing to run
   EXPECT_EQ(readAll(dir / "runs.jsonl"), runs);
@@ -208,7 +194,7 @@ TEST(McCommand, RefusesToOverwriteOrToResumeAnotherMc) {
 }
 
 TEST(McCommand, BadOptionsAreOneLineAndWriteNothing) {
-  const fs::path dir = testing_cli::testDir("mc_bad");
+  const fs::path dir = testDir("mc_bad");
   const fs::path out = dir / "out";
   const std::pair<std::string, std::string> cases[] = {
       {"--runs 0", "--runs: expected a whole number in [1, 1000000000]"},
@@ -220,17 +206,17 @@ TEST(McCommand, BadOptionsAreOneLineAndWriteNothing) {
   };
   for (const auto& [args, message] : cases) {
     SCOPED_TRACE(args);
-    expectRefused(pegaso(mc(kSingle, out, args)), message);
+    expectInputError(pegaso(mc(kSingle, out, args)), message);
     EXPECT_FALSE(fs::exists(out));
   }
-  expectRefused(pegaso("mc " + shellQuote(kSingle) + " --out " + shellQuote(out.string())),
-                "--runs is required");
-  expectRefused(pegaso(mc(kSingle, out, "--runs 5 --world dream")), "--world");
+  expectInputError(pegaso("mc " + shellQuote(kSingle) + " --out " + shellQuote(out.string())),
+                   "--runs is required");
+  expectInputError(pegaso(mc(kSingle, out, "--runs 5 --world dream")), "--world");
   fs::remove_all(dir);
 }
 
 TEST(McCommand, PhysicsRunsAreTheSameOnTwoThreads) {
-  const fs::path dir = testing_cli::testDir("mc_physics");
+  const fs::path dir = testDir("mc_physics");
   const auto physics = [&](const fs::path& out, const std::string& args) {
     return "mc " + shellQuote(kPallet) + " --world physics --runs 4 --out " +
            shellQuote(out.string()) + " " + args;
@@ -252,4 +238,4 @@ TEST(McCommand, PhysicsRunsAreTheSameOnTwoThreads) {
 }
 
 }  // namespace
-}  // namespace pegaso
+}  // namespace pegaso::testing_cli

@@ -14,18 +14,13 @@
 
 #include "tests/bench/cli_runner.h"
 
-namespace pegaso {
+namespace pegaso::testing_cli {
 namespace {
 
-namespace fs = std::filesystem;
 using ::testing::EndsWith;
 using ::testing::HasSubstr;
 using ::testing::Not;
 using ::testing::StartsWith;
-using testing_cli::pegaso;
-using testing_cli::readAll;
-using testing_cli::Result;
-using testing_cli::shellQuote;
 
 const std::string kSingle = std::string(PEGASO_SOURCE_DIR) + "/scenarios/single.yaml";
 
@@ -62,7 +57,7 @@ fs::path fakeGnuplot(const fs::path& dir, const std::string& body) {
 }
 
 TEST(McPage, IsWrittenBesideTheSummaryAndNoTemporaryIsLeft) {
-  const fs::path dir = testing_cli::testDir("mc_page");
+  const fs::path dir = testDir("mc_page");
   const Result r = pegaso(mc(dir / "mc"), {}, env(dir / "tmp"));
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.err, "");
@@ -83,7 +78,7 @@ TEST(McPage, IsWrittenBesideTheSummaryAndNoTemporaryIsLeft) {
 }
 
 TEST(McPage, WithoutGnuplotTheResultsStayAndOneLineSaysWhy) {
-  const fs::path dir = testing_cli::testDir("mc_no_gnuplot");
+  const fs::path dir = testDir("mc_no_gnuplot");
   fs::create_directories(dir / "empty");
   ASSERT_EQ(pegaso(mc(dir / "with")).code, 0);
   const Result r = pegaso(mc(dir / "without"), {}, env(dir / "tmp", (dir / "empty").string()));
@@ -116,7 +111,7 @@ TEST(McPage, WithoutGnuplotTheResultsStayAndOneLineSaysWhy) {
 }
 
 TEST(McPage, AGnuplotThatFailsIsNamedWithWhatItSaid) {
-  const fs::path dir = testing_cli::testDir("mc_bad_gnuplot");
+  const fs::path dir = testDir("mc_bad_gnuplot");
   const fs::path failing = fakeGnuplot(
       dir / "failing", "echo >&2\necho '\"plots.gp\" line 3: undefined variable: x' >&2\nexit 4\n");
   const Result r = pegaso(mc(dir / "a"), {}, env(dir / "tmp", failing.string()));
@@ -137,4 +132,4 @@ TEST(McPage, AGnuplotThatFailsIsNamedWithWhatItSaid) {
 }
 
 }  // namespace
-}  // namespace pegaso
+}  // namespace pegaso::testing_cli

@@ -15,18 +15,12 @@
 #include "bench/scenario/yaml.h"
 #include "tests/bench/cli_runner.h"
 
-namespace pegaso {
+namespace pegaso::testing_cli {
 namespace {
 
-namespace fs = std::filesystem;
 using nlohmann::json;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
-using testing_cli::expectInputError;
-using testing_cli::pegaso;
-using testing_cli::readAll;
-using testing_cli::Result;
-using testing_cli::shellQuote;
 
 const std::string kSource = PEGASO_SOURCE_DIR;
 const std::string kScenario = kSource + "/scenarios/express_pallet.yaml";
@@ -103,7 +97,7 @@ json withoutSeconds(json r) {
 }
 
 TEST(RunCommand, ThePhysicsLoopReachesTheGoalAndEveryFrameExists) {
-  fs::path out = testing_cli::testDir("run") / "out";
+  fs::path out = testDir("run") / "out";
   Result r = pegaso("run " + shellQuote(kScenario) + " --json --out " + shellQuote(out.string()));
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.err, "");
@@ -132,7 +126,7 @@ TEST(RunCommand, ThePhysicsLoopReachesTheGoalAndEveryFrameExists) {
 }
 
 TEST(RunCommand, TheModelWorldHasNoFrames) {
-  fs::path out = testing_cli::testDir("run") / "out";
+  fs::path out = testDir("run") / "out";
   const json j = runReport(out, "--world model --seed 3");
   expectConsistent(j);
   EXPECT_EQ(j["world"], "model");
@@ -146,7 +140,7 @@ TEST(RunCommand, TheModelWorldHasNoFrames) {
 }
 
 TEST(RunCommand, OneSeedGivesOneReport) {
-  fs::path dir = testing_cli::testDir("run");
+  fs::path dir = testDir("run");
   for (const char* world : {"model", "physics"}) {
     SCOPED_TRACE(world);
     const std::string args = std::string("--world ") + world + " --seed 11";
@@ -167,7 +161,7 @@ TEST(RunCommand, OneSeedGivesOneReport) {
 }
 
 TEST(RunCommand, TheSummaryHasALineATaskTheStopAndThePage) {
-  fs::path out = testing_cli::testDir("run") / "out";
+  fs::path out = testDir("run") / "out";
   Result r =
       pegaso("run " + shellQuote(kScenario) + " --world model --out " + shellQuote(out.string()));
   ASSERT_EQ(r.code, 0) << r.err;
@@ -183,7 +177,7 @@ TEST(RunCommand, TheSummaryHasALineATaskTheStopAndThePage) {
 }
 
 TEST(RunCommand, StopReasonsAreResults) {
-  fs::path dir = testing_cli::testDir("run");
+  fs::path dir = testDir("run");
   // Nothing is safe enough: no task runs; the best refused instance is named.
   json j =
       runReport(dir / "a", "--world model", scenarioWith(dir, "controller: {min_safety: 0.99}"));
@@ -203,7 +197,7 @@ TEST(RunCommand, StopReasonsAreResults) {
 }
 
 TEST(RunCommand, BadInputWritesNothing) {
-  fs::path dir = testing_cli::testDir("run");
+  fs::path dir = testDir("run");
   const std::string out = " --out " + shellQuote((dir / "out").string());
   expectInputError(pegaso("run " + shellQuote(kScenario) + " --world sim" + out), "--world");
   expectInputError(pegaso("run " + shellQuote(kScenario) + " --world" + out), "--world");
@@ -216,7 +210,7 @@ TEST(RunCommand, BadInputWritesNothing) {
 }
 
 TEST(RunCommand, AFailedWriteLeavesNoReport) {
-  fs::path out = testing_cli::testDir("run") / "out";
+  fs::path out = testDir("run") / "out";
   fs::create_directories(out);
   std::ofstream(out / "report.html") << "keep";
   fs::create_directory(out / "report.html.tmp");  // the atomic write's temporary is taken
@@ -231,4 +225,4 @@ TEST(RunCommand, AFailedWriteLeavesNoReport) {
 }
 
 }  // namespace
-}  // namespace pegaso
+}  // namespace pegaso::testing_cli

@@ -13,14 +13,10 @@
 #include "reasoning/error.h"
 #include "tests/bench/cli_runner.h"
 
-namespace pegaso {
+namespace pegaso::testing_cli {
 namespace {
 
-namespace fs = std::filesystem;
 using ::testing::HasSubstr;
-using testing_cli::pegaso;
-using testing_cli::Result;
-using testing_cli::shellQuote;
 
 std::vector<fs::path> badFiles() {
   std::vector<fs::path> files;
@@ -114,4 +110,4 @@ TEST(CheckCommand, ShippedScenariosPass) {
 }
 
 }  // namespace
-}  // namespace pegaso
+}  // namespace pegaso::testing_cli
