@@ -1,6 +1,7 @@
 #include "controller/monitor/monitor.h"
 
 #include <chrono>
+#include <memory>
 #include <utility>
 
 #include "reasoning/expected_probability.h"
@@ -90,7 +91,12 @@ MonitorSettings MonitorSettings::fromSpec(const ControllerSpec& c, const ModelSp
 
 Monitor::Monitor(const Domain& d, const golog::Library& lib, const golog::Goal& goal,
                  const FailureModel& model, MonitorSettings settings)
-    : domain_(d), lib_(lib), goal_(goal), model_(model), settings_(std::move(settings)) {}
+    : domain_(d),
+      lib_(lib),
+      goal_(goal),
+      model_(model),
+      settings_(std::move(settings)),
+      choices_(lib, goal, model, settings_.choice) {}
 
 // Every step of the explained event a success, and no exogenous action.
 bool ideal(const Diagnosis& g) {
@@ -163,19 +169,19 @@ RunResult Monitor::run(World& world, const State& initial,
     }
     const auto t0 = std::chrono::steady_clock::now();
     const Belief belief = Belief::known(believed);
-    TaskChoice choice = chooseTask(lib_, goal_, model_, belief, settings_.choice);
-    const TaskInstance* chosen = pick(domain_, choice, believed);
+    const std::shared_ptr<const TaskChoice> choice = choices_.choose(believed);
+    const TaskInstance* chosen = pick(domain_, *choice, believed);
     TaskRecord r;
     r.reasoning_seconds = secondsSince(t0);
     out.reasoning_seconds += r.reasoning_seconds;
     if (!chosen) {
-      out.stop = choice.instances.empty() ? StopReason::kNoTask : StopReason::kNoSafeTask;
-      out.refused = std::move(choice.instances);
+      out.stop = choice->instances.empty() ? StopReason::kNoTask : StopReason::kNoSafeTask;
+      out.refused = choice->instances;
       break;
     }
     r.index = static_cast<int>(out.tasks.size());
     r.chosen = *chosen;
-    splitRivals(choice, chosen, r);
+    splitRivals(*choice, chosen, r);
     r.believed_before = believed;
     const double choosing = r.reasoning_seconds;
     try {

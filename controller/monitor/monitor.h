@@ -16,6 +16,7 @@
 #include "controller/golog/interpreter.h"
 #include "controller/golog/settings.h"
 #include "controller/golog/task_choice.h"
+#include "controller/golog/task_choice_memo.h"
 #include "controller/monitor/world.h"
 #include "reasoning/belief.h"
 #include "reasoning/diagnosis.h"
@@ -84,6 +85,9 @@ class Monitor {
   // Runs the loop from the believed initial state. `after_task`, if set, is
   // called after each task's diagnosis (the bench reads the world's truth
   // there). A WorldFault ends the run with kSimFault; other exceptions pass.
+  // The monitor remembers its choices by believed state for this run and
+  // the next (task_choice_memo.h): runs of a Monte Carlo meet the same
+  // states again and again.
   RunResult run(World& world, const State& initial,
                 const std::function<void(const TaskRecord&)>& after_task = {}) const;
 
@@ -98,6 +102,7 @@ class Monitor {
   const golog::Goal& goal_;
   const FailureModel& model_;
   MonitorSettings settings_;
+  mutable TaskChoiceMemo choices_;
 };
 
 }  // namespace pegaso::controller
