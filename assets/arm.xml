@@ -71,12 +71,12 @@
   </worldbody>
 
   <actuator>
-    <position name="j1" class="arm" joint="j1" kp="2700" ctrlrange="-2.9 2.9" forcerange="-400 400"/>
-    <position name="j2" class="arm" joint="j2" kp="3700" ctrlrange="-2.0 2.0" forcerange="-400 400"/>
-    <position name="j3" class="arm" joint="j3" kp="800" ctrlrange="-2.9 2.9" forcerange="-200 200"/>
-    <position name="j4" class="arm" joint="j4" kp="800" ctrlrange="-2.9 2.9" forcerange="-200 200"/>
-    <position name="j5" class="arm" joint="j5" kp="90" ctrlrange="-2.9 2.9" forcerange="-60 60"/>
-    <position name="j6" class="arm" joint="j6" kp="90" ctrlrange="-2.2 2.2" forcerange="-60 60"/>
-    <position name="j7" class="arm" joint="j7" kp="90" ctrlrange="-2.9 2.9" forcerange="-60 60"/>
+    <position name="j1" class="arm" joint="j1" kp="2700" ctrlrange="-2.9 2.9" forcerange="-800 800"/>
+    <position name="j2" class="arm" joint="j2" kp="3700" ctrlrange="-2.0 2.0" forcerange="-800 800"/>
+    <position name="j3" class="arm" joint="j3" kp="800" ctrlrange="-2.9 2.9" forcerange="-400 400"/>
+    <position name="j4" class="arm" joint="j4" kp="800" ctrlrange="-2.9 2.9" forcerange="-400 400"/>
+    <position name="j5" class="arm" joint="j5" kp="90" ctrlrange="-2.9 2.9" forcerange="-120 120"/>
+    <position name="j6" class="arm" joint="j6" kp="90" ctrlrange="-2.2 2.2" forcerange="-120 120"/>
+    <position name="j7" class="arm" joint="j7" kp="90" ctrlrange="-2.9 2.9" forcerange="-120 120"/>
   </actuator>
 </mujoco>

@@ -13,8 +13,8 @@
 namespace pegaso::controller {
 
 struct TimingOptions {
-  double max_velocity = 3.5;       // rad/s, every joint
-  double max_acceleration = 25.0;  // rad/s^2
+  double max_velocity = 5.0;       // rad/s, every joint
+  double max_acceleration = 40.0;  // rad/s^2
   // Lower limits of single joints (ArmModel order), or empty: what the
   // executor can track (sim::driveLimits; the Planner fills them).
   std::vector<double> joint_velocity, joint_acceleration;
