@@ -6,7 +6,7 @@
 # (ON or address: ASan+UBSan build; thread: ThreadSanitizer build),
 # PEGASO_WERROR=ON (warnings are errors), PEGASO_TARGETS (test: the targets
 # to build, default all), PEGASO_TEST_LABELS (a ctest label regex: only
-# those modules' tests).
+# those modules' tests), PEGASO_TEST_EXCLUDE (a ctest label regex: not those).
 set -euo pipefail
 mode=${1:-}
 case "$mode" in run|test) ;; *) echo "usage: bench/quickstart.sh run|test" >&2; exit 2;; esac
@@ -57,5 +57,6 @@ if [ "$mode" = run ]; then
 else
   labels=()
   [ -n "${PEGASO_TEST_LABELS:-}" ] && labels=(-L "$PEGASO_TEST_LABELS")
+  [ -n "${PEGASO_TEST_EXCLUDE:-}" ] && labels+=(-LE "$PEGASO_TEST_EXCLUDE")
   ctest --test-dir "$build" --output-on-failure -j "$(nproc)" "${labels[@]}"
 fi
