@@ -35,10 +35,16 @@ std::optional<ActionPath> Planner::check(const std::vector<MotionSpec>& motions,
   // lines between them.
   for (const MotionSpec& m : motions) {
     sim::ArmMotion motion = makeMotion(m.keys, o_.timing, m.after, m.payload);
+    // When the last key's stretch starts: the motion through every key but the last ends then.
+    std::vector<Eigen::VectorXd> before_last(m.keys.begin(), m.keys.end() - 1);
+    const double last_starts =
+        m.approach && !before_last.empty() ? makeMotion(before_last, o_.timing).t.back() : -1;
     for (size_t k = 1; k < motion.q.size(); ++k) {
       Eigen::Map<const Eigen::VectorXd> a(motion.q[k - 1].data(), arm_.dof());
       Eigen::Map<const Eigen::VectorXd> b(motion.q[k].data(), arm_.dof());
-      if (segmentCollides(a, b, m.scene, &path.collision_checks, k == 1)) return std::nullopt;
+      const bool approaching = motion.t[k - 1] < last_starts - 1e-9;
+      const CollisionScene& scene = approaching ? *m.approach : m.scene;
+      if (segmentCollides(a, b, scene, &path.collision_checks, k == 1)) return std::nullopt;
     }
     path.motions.push_back(std::move(motion));
     path.keys.push_back(m.keys);
@@ -159,7 +165,9 @@ std::optional<ActionPath> Planner::moveToPath(int x, PlaceId y, const PlanningSc
   const int b = payload_body_[x];
   // y is near the held payload by design as it comes down, and under it as the arm leaves.
   const int onto = domain_.isPayload(y) ? payload_body_[y] : -1;
+  // y keeps the clearance until the descent onto it (docs/design.md, "Motions").
   const CollisionScene carry{scene.qpos.data(), b, scene.held_offset, -1, onto};
+  const CollisionScene to_descent{scene.qpos.data(), b, scene.held_offset, -1, -1};
   const CollisionScene after{placed.data(), -1, {}, b, onto};
   bool reached = false;
   for (double extra : {0.0, 0.1}) {
@@ -180,7 +188,7 @@ std::optional<ActionPath> Planner::moveToPath(int x, PlaceId y, const PlanningSc
     if (extra == 0.0 && keys->size() > 3) candidates.push_back({q0, (*keys)[2], keys->back()});
     candidates.push_back(*keys);
     for (auto& k : candidates) {
-      MotionSpec put{k, carry, sim::GripperAction::kRelease};
+      MotionSpec put{k, carry, sim::GripperAction::kRelease, -1, to_descent};
       MotionSpec away{{k.back(), *up}, after, sim::GripperAction::kKeep};
       if (auto path = check({put, away}, iterations)) return path;
     }

@@ -126,6 +126,9 @@ class Planner {
     CollisionScene scene;
     sim::GripperAction after = sim::GripperAction::kKeep;
     int payload = -1;
+    // The world of every stretch before the last key's (where scene may let
+    // the motion come near a payload, as a descent onto it does), or none.
+    std::optional<CollisionScene> approach = std::nullopt;
   };
   // The motions when every one is collision-free, else nullopt.
   std::optional<ActionPath> check(const std::vector<MotionSpec>& motions, int ik_iterations);
