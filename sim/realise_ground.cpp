@@ -49,6 +49,28 @@ std::vector<Disc> payloadFootprints(const World& w, int except) {
   return out;
 }
 
+bool isFreeGround(const Places& places, double radius, const std::vector<Disc>& taken, double x,
+                  double y) {
+  const Region& p = places.pallet;
+  const double margin = radius + kGroundClearance;
+  if (std::abs(x - p.x) >= p.hx - margin || std::abs(y - p.y) >= p.hy - margin) return false;
+  const double reach = std::hypot(x, y);
+  if (reach < kArmMinReach + 0.05 || reach > kArmMaxReach - 0.05) return false;
+  const double grasped = std::max(radius, kToolRadius);
+  // Clear of every slot: the disc's distance to the slot's rectangle.
+  const bool off_slots =
+      std::all_of(places.landmarks.begin(), places.landmarks.end(), [&](const Region& l) {
+        const double dx = std::max(std::abs(x - l.x) - l.hx, 0.0);
+        const double dy = std::max(std::abs(y - l.y) - l.hy, 0.0);
+        return std::hypot(dx, dy) > grasped + kGraspRoom;
+      });
+  // Apart enough for a gripper on either of the two.
+  return off_slots && std::all_of(taken.begin(), taken.end(), [&](const Disc& d) {
+           const double apart = std::max(grasped + d.r, radius + std::max(d.r, kToolRadius));
+           return std::hypot(x - d.x, y - d.y) > apart + kGraspRoom;
+         });
+}
+
 std::optional<std::array<double, 2>> freeGroundSpot(const Places& places, double radius,
                                                     const std::vector<Disc>& taken,
                                                     std::mt19937_64& rng) {
@@ -60,18 +82,7 @@ std::optional<std::array<double, 2>> freeGroundSpot(const Places& places, double
   for (int draw = 0; draw < 20000; ++draw) {
     const double x = lo_x + uniform01(rng) * (hi_x - lo_x);
     const double y = lo_y + uniform01(rng) * (hi_y - lo_y);
-    const double reach = std::hypot(x, y);
-    if (reach < kArmMinReach + 0.05 || reach > kArmMaxReach - 0.05) continue;
-    // Clear of every slot: the disc's distance to the slot's rectangle.
-    bool free = std::all_of(places.landmarks.begin(), places.landmarks.end(), [&](const Region& l) {
-      const double dx = std::max(std::abs(x - l.x) - l.hx, 0.0);
-      const double dy = std::max(std::abs(y - l.y) - l.hy, 0.0);
-      return std::hypot(dx, dy) > margin;
-    });
-    free = free && std::all_of(taken.begin(), taken.end(), [&](const Disc& d) {
-             return std::hypot(x - d.x, y - d.y) > radius + d.r + kGroundClearance;
-           });
-    if (free) return std::array<double, 2>{x, y};
+    if (isFreeGround(places, radius, taken, x, y)) return std::array<double, 2>{x, y};
   }
   return std::nullopt;
 }

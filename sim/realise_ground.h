@@ -25,10 +25,24 @@ double footprintRadius(const World& w, int x);
 // payload is in the air and takes no room).
 std::vector<Disc> payloadFootprints(const World& w, int except);
 
-// A spot for a footprint of `radius` on the pallet's surface: kGroundClearance
-// inside its edge and from every landmark slot and every disc in `taken`,
-// within the arm's reach ring (kArmMinReach + 0.05 .. kArmMaxReach - 0.05).
-// Drawn uniformly by rejection from rng; nullopt when 20000 draws found none.
+// The gripper's widest part (the flange of assets/arm.xml, radius 0.04 m) and
+// the room it needs from every payload it does not grasp: the planner's
+// clearance (controller/planner/collision.h, 2 cm) and 5 mm for tracking
+// (docs/design.md, "Motions").
+constexpr double kToolRadius = 0.04;
+constexpr double kGraspRoom = 0.025;
+
+// Whether a footprint of `radius` centred at (x, y) is on free ground:
+// kGroundClearance inside the pallet's edge, within the arm's reach ring
+// (kArmMinReach + 0.05 .. kArmMaxReach - 0.05), and where a gripper can come
+// down on it or on any disc in `taken` (each at least kToolRadius wide)
+// kGraspRoom clear of the other and of every landmark slot.
+bool isFreeGround(const Places& places, double radius, const std::vector<Disc>& taken, double x,
+                  double y);
+
+// A spot of free ground (isFreeGround) for a footprint of `radius`, drawn
+// uniformly over the pallet by rejection from rng; nullopt when 20000 draws
+// found none.
 std::optional<std::array<double, 2>> freeGroundSpot(const Places& places, double radius,
                                                     const std::vector<Disc>& taken,
                                                     std::mt19937_64& rng);
