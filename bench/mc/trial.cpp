@@ -1,6 +1,7 @@
 #include "bench/mc/trial.h"
 
 #include <chrono>
+#include <tuple>
 #include <utility>
 
 #include "bench/mc/score.h"
@@ -53,6 +54,15 @@ Trial::Trial(const ScenarioFile& s, WorldFactory factory)
                controller::MonitorSettings::fromSpec(s.controller, s.model)),
       factory_(std::move(factory)) {}
 
+std::pair<double, double> Trial::optimal(const controller::TaskRecord& t) const {
+  const Belief belief = Belief::known(t.believed_before);
+  const double optimal = optimalHistoryAccuracy(d_, model_, belief, t.chosen.trace);
+  // What a diagnoser that knew the true model would get: the injection
+  // model as the prior and in the diagnosis (docs/design.md, "Monte Carlo").
+  return {optimal, injects_model_ ? optimal
+                                  : optimalHistoryAccuracy(d_, injection_, belief, t.chosen.trace)};
+}
+
 TaskResult Trial::score(const controller::TaskRecord& t, const Truth& before,
                         const Truth& now) const {
   const TaskScore scored = scoreTask(t, before, now);
@@ -64,12 +74,8 @@ TaskResult Trial::score(const controller::TaskRecord& t, const Truth& before,
   r.history_correct = scored.history_correct;
   r.state_correct = scored.state_correct;
   r.ideal_reached = idealGoal(d_, t.chosen.ideal)(now.state);
-  const Belief belief = Belief::known(t.believed_before);
-  r.optimal = optimalHistoryAccuracy(d_, model_, belief, t.chosen.trace);
-  // What a diagnoser that knew the true model would get: the injection
-  // model as the prior and in the diagnosis (docs/design.md, "Monte Carlo").
-  r.optimal_true =
-      injects_model_ ? r.optimal : optimalHistoryAccuracy(d_, injection_, belief, t.chosen.trace);
+  std::tie(r.optimal, r.optimal_true) =
+      *optimal_.get(PlanKey{t.believed_before, t.chosen.trace, {}}, [&] { return optimal(t); });
   r.mismatches = static_cast<int>(now.mismatches.size() - before.mismatches.size());
   return r;
 }

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <utility>
 
 #include "bench/mc/record.h"
 #include "bench/scenario/scenario_file.h"
@@ -14,6 +15,7 @@
 #include "controller/golog/interpreter.h"
 #include "controller/monitor/monitor.h"
 #include "controller/monitor/world.h"
+#include "reasoning/memo.h"
 
 namespace pegaso::mc {
 
@@ -46,6 +48,9 @@ class Trial {
   TaskResult score(const controller::TaskRecord& t, const controller::Truth& before,
                    const controller::Truth& now) const;
   void loop(RunRecord& r, uint64_t seed) const;
+  // The optimal history accuracies of t's trace from its believed state,
+  // under the believed and the injection model.
+  std::pair<double, double> optimal(const controller::TaskRecord& t) const;
 
   Domain d_;
   golog::Library lib_;
@@ -55,6 +60,9 @@ class Trial {
   State initial_;
   controller::Monitor monitor_;
   WorldFactory factory_;
+  // optimal() by believed state and trace: runs meet the same ones again
+  // and again (reasoning/memo.h).
+  mutable Memo<PlanKey, std::pair<double, double>, PlanKeyHash> optimal_{4096};
 };
 
 }  // namespace pegaso::mc

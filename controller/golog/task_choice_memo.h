@@ -7,10 +7,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
-#include <mutex>
-#include <unordered_map>
 
 #include "controller/golog/task_choice.h"
+#include "reasoning/memo.h"
 
 namespace pegaso {
 
@@ -36,10 +35,7 @@ class TaskChoiceMemo {
   const golog::Goal& goal_;
   const FailureModel& model_;
   TaskChoiceSettings settings_;
-  size_t capacity_;
-  mutable std::mutex m_;
-  std::unordered_map<State, std::shared_ptr<const TaskChoice>, StateHash> table_;
-  int64_t misses_ = 0;
+  Memo<State, TaskChoice, StateHash> memo_;
 };
 
 }  // namespace pegaso

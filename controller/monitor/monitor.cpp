@@ -96,7 +96,8 @@ Monitor::Monitor(const Domain& d, const golog::Library& lib, const golog::Goal& 
       goal_(goal),
       model_(model),
       settings_(std::move(settings)),
-      choices_(lib, goal, model, settings_.choice) {}
+      choices_(lib, goal, model, settings_.choice),
+      diagnoses_(kRemembered) {}
 
 // Every step of the explained event a success, and no exogenous action.
 bool ideal(const Diagnosis& g) {
@@ -106,11 +107,11 @@ bool ideal(const Diagnosis& g) {
   return true;
 }
 
-void Monitor::actAndLook(World& world, const Belief& belief, TaskRecord& r) const {
+void Monitor::actAndLook(World& world, const State& believed, TaskRecord& r) const {
   const Plan& trace = r.chosen.trace;
   // Each look explains the actions since the last one, from the state the
   // last one explained; the task's explanation is their chain.
-  Belief from = belief;
+  State from = believed;
   size_t first = 0;
   Event chain;
   double p = 1;
@@ -121,21 +122,27 @@ void Monitor::actAndLook(World& world, const Belief& belief, TaskRecord& r) cons
     if (!last && !settings_.observe_each_action) continue;
     r.observation = world.observe();
     const auto t0 = std::chrono::steady_clock::now();
-    const Plan part(trace.begin() + first, trace.begin() + i + 1);
-    r.diagnosis = diagnose(domain_, model_, from, part, r.observation.percepts,
-                           settings_.preference, settings_.k_alternatives);
+    r.diagnosis = diagnoseFrom(
+        PlanKey{from, Plan(trace.begin() + first, trace.begin() + i + 1), r.observation.percepts});
     r.reasoning_seconds += secondsSince(t0);
     if (!r.diagnosis.consistent) break;
     chain.insert(chain.end(), r.diagnosis.best.event.begin(), r.diagnosis.best.event.end());
     p *= r.diagnosis.best.probability;
     r.diagnosis.best.event = chain;
     r.diagnosis.best.probability = p;
-    from = Belief::known(r.diagnosis.state);
+    from = r.diagnosis.state;
     first = i + 1;
     // Looking after each action: what it sees is not the ideal progress,
     // so the rest of the trace is given up.
     if (!last && !ideal(r.diagnosis)) break;
   }
+}
+
+Diagnosis Monitor::diagnoseFrom(const PlanKey& k) const {
+  return *diagnoses_.get(k, [&] {
+    return diagnose(domain_, model_, Belief::known(k.from), k.plan, k.percepts,
+                    settings_.preference, settings_.k_alternatives);
+  });
 }
 
 State Monitor::believe(TaskRecord& r) const {
@@ -168,7 +175,6 @@ RunResult Monitor::run(World& world, const State& initial,
       break;
     }
     const auto t0 = std::chrono::steady_clock::now();
-    const Belief belief = Belief::known(believed);
     const std::shared_ptr<const TaskChoice> choice = choices_.choose(believed);
     const TaskInstance* chosen = pick(domain_, *choice, believed);
     TaskRecord r;
@@ -185,7 +191,7 @@ RunResult Monitor::run(World& world, const State& initial,
     r.believed_before = believed;
     const double choosing = r.reasoning_seconds;
     try {
-      actAndLook(world, belief, r);
+      actAndLook(world, believed, r);
     } catch (const WorldFault& e) {
       out.stop = StopReason::kSimFault;
       out.fault = e.what();

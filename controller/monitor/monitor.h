@@ -22,6 +22,7 @@
 #include "reasoning/diagnosis.h"
 #include "reasoning/domain.h"
 #include "reasoning/failure_model.h"
+#include "reasoning/memo.h"
 #include "reasoning/scenario.h"
 
 namespace pegaso::controller {
@@ -85,15 +86,18 @@ class Monitor {
   // Runs the loop from the believed initial state. `after_task`, if set, is
   // called after each task's diagnosis (the bench reads the world's truth
   // there). A WorldFault ends the run with kSimFault; other exceptions pass.
-  // The monitor remembers its choices by believed state for this run and
-  // the next (task_choice_memo.h): runs of a Monte Carlo meet the same
-  // states again and again.
+  // The monitor remembers its choices by believed state, and its diagnoses
+  // by state, actions and percepts, for this run and the next (memo.h):
+  // runs of a Monte Carlo meet the same ones again and again.
   RunResult run(World& world, const State& initial,
                 const std::function<void(const TaskRecord&)>& after_task = {}) const;
 
  private:
-  // Executes r's trace and looks (r.executed, observation, diagnosis).
-  void actAndLook(World& world, const Belief& belief, TaskRecord& r) const;
+  // Executes r's trace from the believed state and looks (r.executed,
+  // observation, diagnosis).
+  void actAndLook(World& world, const State& believed, TaskRecord& r) const;
+  // The diagnosis of k's percepts after its plan from its state, remembered.
+  Diagnosis diagnoseFrom(const PlanKey& k) const;
   // The belief after r, and where it came from.
   State believe(TaskRecord& r) const;
 
@@ -102,7 +106,10 @@ class Monitor {
   const golog::Goal& goal_;
   const FailureModel& model_;
   MonitorSettings settings_;
+  // What the monitor remembers, each for this many keys at most.
+  static constexpr size_t kRemembered = 4096;
   mutable TaskChoiceMemo choices_;
+  mutable Memo<PlanKey, Diagnosis, PlanKeyHash> diagnoses_;
 };
 
 }  // namespace pegaso::controller

@@ -1,10 +1,13 @@
-// The monitor remembers its choices by believed state (task_choice_memo.h):
-// one monitor that has run many seeds runs each the way a fresh monitor
-// does, task for task, in every shipped scenario's model world.
+// The monitor remembers its choices by believed state and its diagnoses by
+// state, actions and percepts (reasoning/memo.h): one monitor that has run
+// many seeds runs each the way a fresh monitor does, task for task and
+// diagnosis for diagnosis, in every shipped scenario's model world, looking
+// after each task or after each action.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <string>
+#include <tuple>
 
 #include "bench/scenario/yaml.h"
 #include "controller/golog/parser.h"
@@ -31,6 +34,19 @@ std::string rows(const Domain& d, const std::vector<TaskInstance>& v) {
   return out;
 }
 
+std::string explanation(const Domain& d, const Explanation& e) {
+  return toString(d, e.event) + " " + exact(e.probability) + " " + exact(e.posterior) + " | ";
+}
+
+// A diagnosis: its explanations with their probabilities, its state.
+std::string diagnosis(const Domain& d, const Diagnosis& g) {
+  std::string out = g.consistent ? "consistent " : "unexplained ";
+  out += explanation(d, g.best);
+  for (const Explanation& e : g.alternatives) out += explanation(d, e);
+  out += " " + g.state.toString(d) + " " + exact(g.state_posterior) + " " + exact(g.evidence);
+  return out + (g.perceived ? " perceived " + g.perceived->toString(d) : "");
+}
+
 // What a run decided and believed, task by task.
 std::string transcript(const Domain& d, const RunResult& r) {
   std::string out = std::string(stopReasonName(r.stop)) + "\n" + rows(d, r.refused);
@@ -39,15 +55,17 @@ std::string transcript(const Domain& d, const RunResult& r) {
     out += rows(d, {t.chosen}) + "refused\n" + rows(d, t.refused) + "beaten\n" + rows(d, t.beaten);
     out += "ideal " + t.chosen.ideal.toString(d) + " executed " + std::to_string(t.executed);
     out += " " + std::string(beliefSourceName(t.belief_source)) + " ";
-    out += toString(d, t.diagnosis.best.event) + " " + t.believed_after.toString(d) + "\n";
+    out += diagnosis(d, t.diagnosis) + " " + t.believed_after.toString(d) + "\n";
   }
   return out + r.final_believed.toString(d);
 }
 
-class RememberedChoice : public ::testing::TestWithParam<const char*> {};
+// A shipped scenario, and whether the monitor looks after every action.
+class RememberingMonitor : public ::testing::TestWithParam<std::tuple<const char*, bool>> {};
 
-TEST_P(RememberedChoice, AMonitorThatRanManySeedsRunsEachLikeAFreshOne) {
-  const ScenarioFile s = loadScenario(fixtures::shippedScenarioPath(GetParam()));
+TEST_P(RememberingMonitor, AMonitorThatRanManySeedsRunsEachLikeAFreshOne) {
+  ScenarioFile s = loadScenario(fixtures::shippedScenarioPath(std::get<0>(GetParam())));
+  if (std::get<1>(GetParam())) s.controller.observe = "after_action";
   const Domain d = Domain::fromScenario(s);
   const golog::Library lib = golog::loadLibrary(s.tasks_path, d);
   const golog::Goal goal = golog::Goal::fromScenario(d, s);
@@ -69,8 +87,9 @@ TEST_P(RememberedChoice, AMonitorThatRanManySeedsRunsEachLikeAFreshOne) {
   EXPECT_GT(tasks, 150);  // the runs did choose, many times
 }
 
-INSTANTIATE_TEST_SUITE_P(Shipped, RememberedChoice,
-                         ::testing::ValuesIn(fixtures::kShippedScenarios));
+INSTANTIATE_TEST_SUITE_P(Shipped, RememberingMonitor,
+                         ::testing::Combine(::testing::ValuesIn(fixtures::kShippedScenarios),
+                                            ::testing::Bool()));
 
 }  // namespace
 }  // namespace pegaso::controller
