@@ -21,6 +21,7 @@
 #include "bench/physics_world.h"
 #include "bench/scenario/yaml.h"
 #include "controller/monitor/model_world.h"
+#include "controller/monitor/monitor.h"
 #include "sim/renderer.h"
 #include "tests/fixtures/closed_loop.h"
 #include "tests/fixtures/paths.h"
@@ -137,15 +138,18 @@ BENCHMARK(BM_ClosedLoopPhysics)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();  // llvmpipe rasterises on worker threads
 
-// Whole runs of the monitor over the model world, one seed each.
+// Whole runs of the monitor over the model world, one seed each, by one
+// monitor as a Monte Carlo's worker runs them (it remembers its choices and
+// diagnoses from run to run).
 void BM_ClosedLoopModelWorld(benchmark::State& state) {
   const fixtures::ClosedLoop& loop = expressPallet();
   const FailureModel injected = FailureModel::fromSpec(loop.d, loop.s.injected());
+  const controller::Monitor monitor(loop.d, loop.lib, loop.goal, loop.model, loop.settings);
   uint64_t seed = 0;
   double tasks = 0;
   for (auto _ : state) {
     controller::ModelWorld world(loop.d, injected, loop.initial, ++seed);
-    const controller::RunResult r = loop.run(world);
+    const controller::RunResult r = monitor.run(world, loop.initial);
     tasks += r.tasks.size();
     benchmark::DoNotOptimize(r.stop);
   }
