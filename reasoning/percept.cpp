@@ -152,8 +152,6 @@ Percepts mistaken(const Domain& d, const State& s, const Percepts& ps) {
 
 Percepts perceptsOf(const Domain& d, const State& s) {
   Percepts out;
-  const size_t payloads = d.numPayloads(), places = d.l0();  // payloads and landmarks
-  out.reserve(payloads * places + payloads + 2 * places + 2);
   auto add = [&](Percept p) {
     p.value = atomHolds(d, s, p) ? PerceptValue::kTrue : PerceptValue::kFalse;
     out.push_back(p);

@@ -1,7 +1,6 @@
 #include "bench/mc/record.h"
 
 #include "bench/mc/json_io.h"
-#include "bench/mc/json_text.h"
 
 namespace pegaso::mc {
 namespace {
@@ -90,27 +89,17 @@ RunSeconds& RunSeconds::operator+=(const RunSeconds& o) {
 }
 
 std::string toJsonLine(const RunRecord& r) {
-  std::string out = "{";
-  appendKeys(out, r, kRunHeadKeys);
-  appendKey(out, "tasks");
-  out += '[';
-  for (const TaskResult& t : r.tasks) {
-    if (out.back() != '[') out += ',';
-    appendObject(out, t, kTaskKeys);
-  }
-  out += ']';
-  appendKey(out, "injected");
-  out += '{';
-  for (int k = 0; k < kKinds; ++k) {
-    appendKey(out, kindName(static_cast<Kind>(k)));
-    appendObject(out, r.injected[k], kTallyKeys);
-  }
-  out += '}';
-  appendKeys(out, r, kRunTailKeys);
-  appendKey(out, "seconds");
-  appendObject(out, r.seconds, kSecondsKeys);
-  out += '}';
-  return out;
+  Json j;
+  writeKeys(j, r, kRunHeadKeys);
+  j["tasks"] = Json::array();
+  for (const TaskResult& t : r.tasks) j["tasks"].push_back(write(t, kTaskKeys));
+  Json injected;
+  for (int k = 0; k < kKinds; ++k)
+    injected[kindName(static_cast<Kind>(k))] = write(r.injected[k], kTallyKeys);
+  j["injected"] = injected;
+  writeKeys(j, r, kRunTailKeys);
+  j["seconds"] = toJson(r.seconds);
+  return j.dump();
 }
 
 RunRecord fromJson(const nlohmann::json& j) {

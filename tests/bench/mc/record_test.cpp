@@ -60,18 +60,6 @@ TEST(RunRecord, KeysInOrderWithSecondsLast) {
   EXPECT_LT(line.find("\"sim_fault\":\"physics diverged\""), seconds);
 }
 
-// The line is written straight (bench/mc/json_text.h): it is what
-// nlohmann's dump() writes for the same record.
-TEST(RunRecord, TheLineIsNlohmannsDumpOfIt) {
-  RunRecord odd = sample();
-  odd.sim_fault = "a \"fault\"\n\tin caf\xc3\xa9";
-  odd.tasks[0].ep = 1.0;
-  for (const RunRecord& r : {sample(), odd, RunRecord{}}) {
-    const std::string line = toJsonLine(r);
-    EXPECT_EQ(nlohmann::ordered_json::parse(line).dump(), line);
-  }
-}
-
 TEST(RunRecord, NoFaultIsNull) {
   RunRecord r = sample();
   r.sim_fault.reset();
