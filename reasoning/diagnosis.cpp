@@ -155,6 +155,11 @@ class Track {
     }
     end();
   }
+  // Multiplies each complete prefix's P by the likelihood of its final
+  // state (the same for every prefix of a state: their order stays).
+  void weigh(const std::vector<double>& likelihood) {
+    for (Entry& e : depths_[used_ - 1]) e.p *= likelihood[e.node];
+  }
   // The `count` best complete prefixes, best first.
   std::vector<int> best(size_t count) const {
     const auto& last = depths_[used_ - 1];
@@ -251,10 +256,12 @@ struct DiagnosisTables {
   Forward forward;
   std::vector<std::vector<int32_t>> slot_of;  // per depth (usefulStates)
   std::vector<int> useful;
+  std::vector<double> likelihood;  // of each agreeing state after the plan
   std::vector<Track> tracks;
   size_t capacityBytes() const {
     size_t bytes = forward.capacityBytes();
     for (auto& depth : slot_of) bytes += depth.capacity() * sizeof(int32_t);
+    bytes += likelihood.capacity() * sizeof(double);
     for (auto& tr : tracks) bytes += tr.capacityBytes();
     return bytes;
   }
@@ -344,17 +351,17 @@ void forwardPass(const Domain& d, const FailureModel& m, const Belief& b, const 
 }
 
 // The backward pass: the states from which an agreeing leaf is reachable
-// (every state of the last depth). A useful state gets a number in its
-// depth, the others -1; *useful counts them per depth.
-void usefulStates(const Forward& f, std::vector<std::vector<int32_t>>& slot_of,
-                  std::vector<int>* useful) {
+// (the states of the last depth with a positive likelihood). A useful state
+// gets a number in its depth, the others -1; *useful counts them per depth.
+void usefulStates(const Forward& f, const std::vector<double>& likelihood,
+                  std::vector<std::vector<int32_t>>& slot_of, std::vector<int>* useful) {
   const size_t n = f.sizes.size() - 1;
   if (slot_of.size() < n + 1) slot_of.resize(n + 1);
   useful->assign(n + 1, 0);
   for (size_t t = n + 1; t-- > 0;) {
     slot_of[t].assign(f.sizes[t], -1);
     for (int i = 0; i < f.sizes[t]; ++i) {
-      bool reaches = t == n;
+      bool reaches = t == n && likelihood[i] > 0;
       if (t < n)
         for (int k = f.moves[t].offsets[i]; k < f.moves[t].offsets[i + 1] && !reaches; ++k)
           reaches = slot_of[t + 1][f.moves[t].branches[k].to] >= 0;
@@ -370,7 +377,29 @@ Percepts stateLiterals(const Domain& d, const State& s) {
   return literals;
 }
 
+// P(soft | s) for each state of the last depth (1 when there are none: the
+// hard percepts alone decided which states agree). A lumped node stands for
+// its class, whose states the percepts cannot tell apart (lumping.h).
+void finalLikelihoods(const Domain& d, const SensorModel& sensor, const Percepts& soft,
+                      const StateLayer& last, std::vector<double>* out) {
+  out->assign(last.size(), 1.0);
+  if (soft.empty()) return;
+  const LikelihoodTable likelihood(d, sensor, soft);
+  State s = last.shape();
+  for (int i = 0; i < last.size(); ++i) {
+    last.load(i, &s);
+    (*out)[i] = likelihood(s);
+  }
+}
+
 }  // namespace
+
+Diagnosis diagnose(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
+                   const Percepts& percepts, const SensorModel& sensor, Preference preference,
+                   int k_alternatives) {
+  return diagnoseLumping(d, m, b, plan, percepts, preference, k_alternatives, kLumpFromStates,
+                         sensor);
+}
 
 Diagnosis diagnose(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
                    const Percepts& percepts, Preference preference, int k_alternatives) {
@@ -379,20 +408,27 @@ Diagnosis diagnose(const Domain& d, const FailureModel& m, const Belief& b, cons
 
 Diagnosis diagnoseLumping(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
                           const Percepts& percepts, Preference preference, int k_alternatives,
-                          int lump_from) {
+                          int lump_from, const SensorModel& sensor) {
   Diagnosis out;
   out.perceived = stateFromPercepts(d, percepts);
   if (b.worlds.empty()) return out;
-  const PerceptMatcher matcher(d, percepts);
+  const SplitPercepts split = splitPercepts(sensor, percepts);
+  const PerceptMatcher matcher(d, split.hard);
   const DeadPayloads dead(d, b, plan, percepts);
   Scratch<DiagnosisTables> tables;
   const Forward& f = tables->forward;
   forwardPass(d, m, b, plan, matcher, dead, lump_from, tables->forward);
   if (f.last.size() == 0) return out;  // unexplained
-  for (double p : f.mass) out.evidence += p;
+  std::vector<double>& likelihood = tables->likelihood;
+  finalLikelihoods(d, sensor, split.soft, f.last, &likelihood);
+  for (size_t i = 0; i < f.mass.size(); ++i) out.evidence += f.mass[i] * likelihood[i];
+  if (!(out.evidence > 0)) {
+    out.evidence = 0;
+    return out;  // unexplained: no leaf has a positive likelihood
+  }
   std::vector<int>& useful = tables->useful;
   const auto& slot_of = tables->slot_of;
-  usefulStates(f, tables->slot_of, &useful);
+  usefulStates(f, likelihood, tables->slot_of, &useful);
 
   // Viterbi over the useful states: the preferred leaf, and the k+1 most
   // probable ones for the alternatives (one table when the preference is map).
@@ -411,6 +447,7 @@ Diagnosis diagnoseLumping(const Domain& d, const FailureModel& m, const Belief& 
     tr.end();
     for (size_t t = 0; t < plan.size(); ++t)
       tr.step(f.moves[t], f.probs, slot_of[t + 1], useful[t + 1]);
+    if (!split.soft.empty()) tr.weigh(likelihood);
   }
 
   auto explanation = [&](const Track& tr, int r) {
@@ -433,7 +470,7 @@ Diagnosis diagnoseLumping(const Domain& d, const FailureModel& m, const Belief& 
   const double mass = f.mixed[node]
                           ? literalGoalProbability(d, m, b, plan, stateLiterals(d, out.state))
                           : f.mass[node];
-  out.state_posterior = mass / out.evidence;
+  out.state_posterior = mass * likelihood[node] / out.evidence;
   for (int r : alt.best(static_cast<size_t>(k) + 1)) {
     Explanation x = explanation(alt, r);
     if (x.world == out.best.world && x.event == out.best.event) continue;

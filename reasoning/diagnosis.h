@@ -11,6 +11,7 @@
 #include "reasoning/belief.h"
 #include "reasoning/failure_model.h"
 #include "reasoning/percept.h"
+#include "reasoning/sensor_model.h"
 
 namespace pegaso {
 
@@ -27,10 +28,11 @@ const char* preferenceName(Preference p);
 
 // A consistent leaf: an initial world and an event of the plan from it.
 struct Explanation {
-  int world = 0;           // index in the belief
-  Event event;             // the leaf w, failed steps included
-  double probability = 0;  // P(W) * P(w)
-  double posterior = 0;    // probability / P(percepts)
+  int world = 0;  // index in the belief
+  Event event;    // the leaf w, failed steps included
+  // P(W) * P(w), times P(percepts | its state) under a sensor model
+  double probability = 0;
+  double posterior = 0;  // probability / P(percepts)
 };
 
 struct Diagnosis {
@@ -41,7 +43,7 @@ struct Diagnosis {
   Situation explained;         // sit(trans(best.event)) from its world
   State state;                 // the state of the explained situation
   double state_posterior = 0;  // P(state | percepts)
-  double evidence = 0;         // P(percepts): the mass of the consistent leaves
+  double evidence = 0;         // P(percepts): the mass of the consistent leaves (by likelihood)
   // The k most probable consistent leaves other than `best`, in the order
   // of `map`.
   std::vector<Explanation> alternatives;
@@ -60,6 +62,16 @@ Diagnosis diagnose(const Domain& d, const FailureModel& m, const Belief& b, cons
                    const Percepts& percepts, Preference preference = Preference::kMap,
                    int k_alternatives = 0);
 
+// The same under a sensor model (sensor_model.h): the preference's
+// probability is P(W) * P(w) * P(percepts | sit(trans(w))), the posteriors
+// and the evidence weigh each leaf by that likelihood, and an observation is
+// unexplained when no leaf has a positive one. The likelihood enters once
+// per final state. With SensorModel::exact() this is the 0/1 diagnosis,
+// bit for bit.
+Diagnosis diagnose(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
+                   const Percepts& percepts, const SensorModel& sensor,
+                   Preference preference = Preference::kMap, int k_alternatives = 0);
+
 // diagnose lumps (lumping.h) from the first layer of this many states or more (smaller
 // ones gain too little to pay for the walks).
 constexpr int kLumpFromStates = 1024;
@@ -69,6 +81,6 @@ constexpr int kLumpFromStates = 1024;
 // on trees small enough to enumerate.
 Diagnosis diagnoseLumping(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
                           const Percepts& percepts, Preference preference, int k_alternatives,
-                          int lump_from);
+                          int lump_from, const SensorModel& sensor = SensorModel::exact());
 
 }  // namespace pegaso

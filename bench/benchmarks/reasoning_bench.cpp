@@ -108,6 +108,36 @@ void BM_DiagnoseDP(benchmark::State& st) {
   st.SetComplexityN(st.range(0));
 }
 
+// A sensor model with no certain rate, two confidence bins (rates of the
+// order `pegaso calibrate` measures under depth noise): every percept
+// weighs, none prunes.
+SensorModel noisySensor() {
+  SensorModel m;
+  m.bin_edges = {0.5, 1.0};
+  const SensorRates low[] = {{0.90, 0.03}, {0.88, 0.05}, {0.80, 0.05}, {0.90, 0.01}};
+  const SensorRates high[] = {{0.99, 0.002}, {0.98, 0.01}, {0.95, 0.01}, {0.99, 0.001}};
+  for (int k = 0; k < kPerceptKinds; ++k) m.rates[k] = {low[k], high[k]};
+  return m;
+}
+
+// Every percept known and weighed by noisySensor(), three alternatives.
+void BM_DiagnoseLikelihood(benchmark::State& st) {
+  const Large& w = large();
+  Plan plan = w.plan(static_cast<int>(st.range(0)));
+  Belief b = Belief::known(w.s0);
+  Percepts ps = observed(w, plan, false);
+  const SensorModel sensor = noisySensor();
+  Diagnosis g;
+  for (auto _ : st) {
+    g = diagnose(w.d, w.m, b, plan, ps, sensor, Preference::kMap, 3);
+    benchmark::DoNotOptimize(g);
+  }
+  st.counters["probability"] = g.best.probability;
+  st.counters["posterior"] = g.best.posterior;
+  st.counters["state_posterior"] = g.state_posterior;
+  st.SetComplexityN(st.range(0));
+}
+
 // Leaf enumeration, where the tree is small enough to list.
 constexpr double kMaxLeaves = 2e6;
 
@@ -161,6 +191,11 @@ BENCHMARK(BM_DiagnoseDP)
 BENCHMARK(BM_DiagnoseDP)
     ->Name("BM_DiagnoseDP_Partial")
     ->ArgsProduct({{4, 8, 16, 32}, {1}, {0, 3}})
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DiagnoseLikelihood)
+    ->RangeMultiplier(2)
+    ->Range(4, 32)
+    ->Complexity()
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_EvaluatePlanLeaves)->RangeMultiplier(2)->Range(4, 32)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DiagnoseLeaves)->RangeMultiplier(2)->Range(4, 32)->Unit(benchmark::kMicrosecond);

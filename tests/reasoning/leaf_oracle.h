@@ -12,6 +12,7 @@
 #include "reasoning/belief.h"
 #include "reasoning/failure_model.h"
 #include "reasoning/percept.h"
+#include "reasoning/sensor_model.h"
 
 namespace pegaso::oracle {
 
@@ -94,6 +95,21 @@ inline std::vector<Leaf> bestConsistent(const Domain& d, bool paper, const std::
       if (preferred(d, paper, *pool[i], *pool[best])) best = i;
     out.push_back(*pool[best]);
     pool.erase(pool.begin() + static_cast<std::ptrdiff_t>(best));
+  }
+  return out;
+}
+
+// The leaves weighed by P(percepts | state) under a sensor model, written
+// from docs/theory.md: each known percept's likelihood multiplied in, in
+// order; the leaves of likelihood 0 dropped.
+inline std::vector<Leaf> weighed(const Domain& d, const std::vector<Leaf>& ls, const Percepts& ps,
+                                 const SensorModel& m) {
+  std::vector<Leaf> out;
+  for (const Leaf& l : ls) {
+    double likelihood = 1;
+    for (const Percept& p : ps)
+      if (p.known()) likelihood *= m.likelihood(p, atomHolds(d, l.state, p));
+    if (likelihood > 0) out.push_back(l), out.back().p = l.p * likelihood;
   }
   return out;
 }
