@@ -125,7 +125,9 @@ void settings(YAML::Emitter& out, const ScenarioFile& s) {
   out << YAML::Key << "max_tasks" << YAML::Value << c.max_tasks;
   out << YAML::Key << "max_depth" << YAML::Value << c.max_depth;
   out << YAML::Key << "max_traces" << YAML::Value << c.max_traces;
-  out << YAML::Key << "observe" << YAML::Value << c.observe << YAML::EndMap;
+  out << YAML::Key << "observe" << YAML::Value << c.observe;
+  out << YAML::Key << "look_again_below" << YAML::Value << Num{c.look_again_below};
+  out << YAML::Key << "max_looks" << YAML::Value << c.max_looks << YAML::EndMap;
   const auto& v = s.vision;
   out << YAML::Key << "vision" << YAML::Value << YAML::Flow << YAML::BeginMap;
   out << YAML::Key << "cameras" << YAML::Value;
@@ -135,7 +137,11 @@ void settings(YAML::Emitter& out, const ScenarioFile& s) {
   out << YAML::Key << "noise" << YAML::Value << YAML::Flow << YAML::BeginMap;
   out << YAML::Key << "rgb_sigma" << YAML::Value << Num{v.noise.rgb_sigma};
   out << YAML::Key << "depth_sigma" << YAML::Value << Num{v.noise.depth_sigma};
-  out << YAML::EndMap << YAML::EndMap;
+  out << YAML::EndMap;
+  // Written as given, relative to the scenario's folder; none: the exact model.
+  if (!v.sensor_model_file.empty())
+    out << YAML::Key << "sensor_model" << YAML::Value << v.sensor_model_file;
+  out << YAML::EndMap;
   out << YAML::Key << "sim" << YAML::Value << YAML::Flow << YAML::BeginMap;
   out << YAML::Key << "timestep" << YAML::Value << Num{s.sim.timestep};
   out << YAML::Key << "gravity" << YAML::Value;

@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -67,6 +68,16 @@ std::string showNumber(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
+}
+
+std::string readInputFile(const std::filesystem::path& file, const std::string& what) {
+  std::ifstream in(file, std::ios::binary);
+  std::error_code ec;
+  if (!in || std::filesystem::is_directory(file, ec))
+    throw InputError("cannot read " + what, file.string());
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 int lineOf(const YAML::Node& n, int fallback) {
@@ -227,7 +238,8 @@ std::string Field::oneOf(const std::vector<const char*>& choices) const {
 // The one document of `yaml`. yaml-cpp's LoadAll can loop forever (a stray
 // ',' before the first key yields endless empty documents), so documents
 // are counted here with a bound and only the first is built.
-YAML::Node loadOneDocument(const std::string& yaml, const std::string& name) {
+YAML::Node loadOneDocument(const std::string& yaml, const std::string& name,
+                           const DocumentKind& kind) {
   YAML::Node root;
   std::vector<int> starts;
   try {
@@ -244,13 +256,14 @@ YAML::Node loadOneDocument(const std::string& yaml, const std::string& name) {
     throw InputError("YAML syntax: " + e.msg, name, line);
   }
   int content = firstContentLine(yaml);
+  const std::string noun = kind.noun;
   if (content == 0)
-    throw InputError("the file is empty; a scenario needs world, initial, goal", name, 1);
+    throw InputError("the file is empty; " + noun + " needs " + kind.needs, name, 1);
   if (!root.IsMap())
-    throw InputError("a scenario is a YAML mapping with at least world, initial and goal", name,
+    throw InputError(noun + " is a YAML mapping with at least " + kind.at_least, name,
                      root.IsNull() ? content : lineOf(root, content));
   if (starts.size() > 1)
-    throw InputError("a scenario is one YAML document; a second one starts here", name, starts[1]);
+    throw InputError(noun + " is one YAML document; a second one starts here", name, starts[1]);
   return root;
 }
 

@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
@@ -76,10 +77,24 @@ std::string formatNumber(double v);
 // A number for a message: at most 6 significant digits.
 std::string showNumber(double v);
 
-// The one document of a scenario file's text, a mapping; throws InputError
-// (naming `file`) on a syntax error, an empty file, a document that is not
-// a mapping, or a second document.
-YAML::Node loadOneDocument(const std::string& yaml, const std::string& file);
+// What a file holds, for the messages of loadOneDocument: "a scenario
+// needs world, initial, goal", "a scenario is a YAML mapping with at least
+// world, initial and goal", "a scenario is one YAML document".
+struct DocumentKind {
+  const char* noun = "a scenario";
+  const char* needs = "world, initial, goal";
+  const char* at_least = "world, initial and goal";
+};
+
+// The one document of a file's text, a mapping; throws InputError (naming
+// `file`) on a syntax error, an empty file, a document that is not a
+// mapping, or a second document.
+YAML::Node loadOneDocument(const std::string& yaml, const std::string& file,
+                           const DocumentKind& kind = {});
+
+// The bytes of an input file; throws InputError("cannot read <what>", file)
+// when it is missing, a folder or unreadable.
+std::string readInputFile(const std::filesystem::path& file, const std::string& what);
 
 // The 1-based line of a node, or `fallback` when the node has no mark.
 int lineOf(const YAML::Node& n, int fallback);

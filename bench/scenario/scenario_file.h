@@ -2,16 +2,25 @@
 // (reasoning/scenario.h) and the settings of the layers that read them.
 #pragma once
 
+#include <string>
+
 #include "controller/golog/settings.h"
 #include "reasoning/scenario.h"
+#include "reasoning/sensor_model.h"
 #include "sim/settings.h"
 #include "vision/settings.h"
 
 namespace pegaso {
 
-// The `vision` block: what is rendered, and the noise added before perceiving.
+// The `vision` block: what is rendered, the noise added before perceiving,
+// and the likelihoods of the percepts (docs/scenario-format.md).
 struct VisionSpec : sim::RenderSpec {
   vision::NoiseSpec noise;
+  // vision.sensor_model as written, relative to the scenario's folder or
+  // absolute; empty when the block gives none.
+  std::string sensor_model_file;
+  // The model it holds, loaded and validated; exact when there is none.
+  SensorModel sensor_model = SensorModel::exact();
   bool operator==(const VisionSpec&) const = default;
 };
 

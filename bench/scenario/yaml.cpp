@@ -10,6 +10,7 @@
 #include <type_traits>
 
 #include "bench/scenario/field.h"
+#include "bench/scenario/sensor_yaml.h"
 #include "bench/scenario/validate.h"
 #include "controller/golog/goal.h"
 #include "controller/golog/parser.h"
@@ -54,7 +55,7 @@ constexpr int kMinImageSide = 16, kMaxImageSide = 4096;     // pixels, the offsc
 constexpr double kMaxHalfSize = 0.1;                        // m, a payload's half-size
 constexpr double kMaxMass = 5;                              // kg, a payload
 constexpr double kMaxPalletSide = 2;                        // m
-constexpr int kMaxTasks = 1000, kMaxDepth = 100, kMaxTraces = 100000;
+constexpr int kMaxTasks = 1000, kMaxDepth = 100, kMaxTraces = 100000, kMaxLooks = 100;
 constexpr size_t kMaxNameLength = 64;
 
 // A value already read from f must lie in [lo, hi].
@@ -115,11 +116,7 @@ class Parser {
       s_.tasks = nonEmpty(*f);
       tasks_line = f->line();
     }
-    std::filesystem::path tasks(s_.tasks);
-    s_.tasks_path =
-        tasks.is_absolute()
-            ? tasks.lexically_normal().string()
-            : (std::filesystem::path(s_.file).parent_path() / tasks).lexically_normal().string();
+    s_.tasks_path = relativeToScenario(s_.tasks);
     if (auto* f = find(top, "model")) s_.model = model(*f, ModelSpec{});
     if (auto* f = find(top, "injection")) {
       if (f->isScalar() && f->string() == "model")
@@ -324,7 +321,9 @@ class Parser {
   }
 
   void controller(const Field& f) {
-    auto e = f.entries({"min_safety", "max_tasks", "max_depth", "max_traces", "observe"}, {});
+    auto e = f.entries({"min_safety", "max_tasks", "max_depth", "max_traces", "observe",
+                        "look_again_below", "max_looks"},
+                       {});
     auto& c = s_.controller;
     if (auto* v = find(e, "min_safety")) c.min_safety = v->numberIn(0, 1);
     const char* search = "a search that ends";
@@ -335,10 +334,13 @@ class Parser {
     if (auto* v = find(e, "max_traces"))
       c.max_traces = within(*v, v->positiveInt(), 1, kMaxTraces, "", search);
     if (auto* v = find(e, "observe")) c.observe = v->oneOf({"after_task", "after_action"});
+    if (auto* v = find(e, "look_again_below")) c.look_again_below = v->numberIn(0, 1);
+    if (auto* v = find(e, "max_looks"))
+      c.max_looks = within(*v, v->positiveInt(), 1, kMaxLooks, "", "an observation that ends");
   }
 
   void vision(const Field& f) {
-    auto e = f.entries({"cameras", "width", "height", "noise"}, {});
+    auto e = f.entries({"cameras", "width", "height", "noise", "sensor_model"}, {});
     auto& v = s_.vision;
     if (auto* c = find(e, "cameras")) {
       auto items = c->items();
@@ -361,6 +363,28 @@ class Parser {
       if (auto* x = find(ne, "rgb_sigma")) v.noise.rgb_sigma = x->nonNegative();
       if (auto* x = find(ne, "depth_sigma")) v.noise.depth_sigma = x->nonNegative();
     }
+    if (auto* m = find(e, "sensor_model")) sensorModel(*m);
+  }
+
+  // vision.sensor_model: a file relative to the scenario's folder, loaded
+  // here; its own errors name it and its line.
+  void sensorModel(const Field& f) {
+    auto& v = s_.vision;
+    v.sensor_model_file = nonEmpty(f);
+    const std::filesystem::path path = relativeToScenario(v.sensor_model_file);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+      f.fail("sensor model file \"" + v.sensor_model_file + "\" not found (looked for " +
+             path.string() + ")");
+    v.sensor_model = loadSensorModel(path);
+  }
+
+  // `written` as a path: absolute, or relative to the scenario's folder.
+  std::string relativeToScenario(const std::string& written) const {
+    const std::filesystem::path p(written);
+    return p.is_absolute()
+               ? p.lexically_normal().string()
+               : (std::filesystem::path(s_.file).parent_path() / p).lexically_normal().string();
   }
 
   void sim(const Field& f) {
@@ -427,13 +451,7 @@ ScenarioFile loadScenarioText(const std::string& yaml, const std::filesystem::pa
 }
 
 ScenarioFile loadScenario(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::error_code ec;
-  if (!in || std::filesystem::is_directory(file, ec))
-    throw InputError("cannot read the scenario file", file.string());
-  std::ostringstream text;
-  text << in.rdbuf();
-  return loadScenarioText(text.str(), file);
+  return loadScenarioText(readInputFile(file, "the scenario file"), file);
 }
 
 void validateGoalFormula(const Scenario& s, std::pair<int, int> text_start) {

@@ -1,0 +1,1 @@
+# Bad sensor model: nothing but this comment.
