@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "bench/command.h"
+#include "bench/mc/trial.h"
 #include "bench/output.h"
 #include "bench/physics_world.h"
 #include "bench/report_html.h"
@@ -119,8 +120,7 @@ int run(const RunOptions& o) {
   const golog::Library lib = golog::loadLibrary(s.tasks_path, d);
   const golog::Goal goal = golog::Goal::fromScenario(d, s);
   const FailureModel model = FailureModel::fromSpec(d, s.model);
-  const controller::Monitor monitor(d, lib, goal, model,
-                                    controller::MonitorSettings::fromSpec(s.controller, s.model));
+  const controller::Monitor monitor(d, lib, goal, model, mc::monitorSettings(s));
 
   // Everything is computed before anything is written: no partial output.
   report::RunRecord rec;

@@ -42,6 +42,13 @@ WorldFactory modelWorldFactory(const ScenarioFile& s) {
   };
 }
 
+controller::MonitorSettings monitorSettings(const ScenarioFile& s) {
+  controller::MonitorSettings settings =
+      controller::MonitorSettings::fromSpec(s.controller, s.model);
+  settings.sensor = s.vision.sensor_model;
+  return settings;
+}
+
 Trial::Trial(const ScenarioFile& s, WorldFactory factory)
     : d_(Domain::fromScenario(s)),
       lib_(golog::loadLibrary(s.tasks_path, d_)),
@@ -50,8 +57,7 @@ Trial::Trial(const ScenarioFile& s, WorldFactory factory)
       injection_(FailureModel::fromSpec(d_, s.injected())),
       injects_model_(s.injected() == s.model),
       initial_(State::initial(d_, s)),
-      monitor_(d_, lib_, goal_, model_,
-               controller::MonitorSettings::fromSpec(s.controller, s.model)),
+      monitor_(d_, lib_, goal_, model_, monitorSettings(s)),
       factory_(std::move(factory)) {}
 
 std::pair<double, double> Trial::optimal(const controller::TaskRecord& t) const {

@@ -29,6 +29,11 @@ using WorldFactory =
 // initial state.
 WorldFactory modelWorldFactory(const ScenarioFile& s);
 
+// The monitor's settings of scenario `s`: its controller block and
+// diagnosis preference, and vision.sensor_model's likelihoods (exact when
+// it gives none), for every closed loop the bench runs (`run` and `mc`).
+controller::MonitorSettings monitorSettings(const ScenarioFile& s);
+
 class Trial {
  public:
   // `s` must outlive the Trial. Throws InputError as the scenario's
