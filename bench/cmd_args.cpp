@@ -38,6 +38,16 @@ uint64_t seedOr(const std::optional<std::string>& text, uint64_t fallback) {
   return v;
 }
 
+int64_t countOption(const std::string& text, const std::string& option, int64_t max) {
+  int64_t v = 0;
+  const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (!digits || ec != std::errc{} || end != text.data() + text.size() || v < 1 || v > max)
+    throw InputError(option + ": expected a whole number in [1, " + std::to_string(max) +
+                     "], got " + quoted(text));
+  return v;
+}
+
 void checkOneLine(const std::string& text, const std::string& option) {
   for (size_t i = 0; i < text.size(); ++i) {
     unsigned char c = static_cast<unsigned char>(text[i]);

@@ -43,17 +43,6 @@ struct McOptions {
   GateOptions gates;
 };
 
-// A decimal count in [1, max], digits only.
-int64_t countOption(const std::string& text, const std::string& option, int64_t max) {
-  int64_t v = 0;
-  const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
-  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (!digits || ec != std::errc{} || end != text.data() + text.size() || v < 1 || v > max)
-    throw InputError(option + ": expected a whole number in [1, " + std::to_string(max) +
-                     "], got " + quoted(text));
-  return v;
-}
-
 int64_t defaultJobs() { return std::max(1u, std::thread::hardware_concurrency()); }
 
 // The physics world of each run. Worlds are built one at a time: MuJoCo's

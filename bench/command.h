@@ -27,6 +27,7 @@ void addPerceive(CLI::App& app, Runner* selected);
 void addExec(CLI::App& app, Runner* selected);
 void addMc(CLI::App& app, Runner* selected);
 void addMerge(CLI::App& app, Runner* selected);
+void addCalibrate(CLI::App& app, Runner* selected);
 
 // The values of the command line that CLI11 takes as plain text, checked
 // here (cmd_args.cpp); each throws InputError("--option: ...") when bad.
@@ -36,6 +37,8 @@ std::string quoted(const std::string& text);
 // --seed: a decimal integer in [0, 2^64 - 1], digits only; `fallback` when
 // the option was not given.
 uint64_t seedOr(const std::optional<std::string>& text, uint64_t fallback);
+// --runs, --jobs, --samples: a decimal count in [1, max], digits only.
+int64_t countOption(const std::string& text, const std::string& option, int64_t max);
 // --plan: one line, no control characters.
 void checkOneLine(const std::string& text, const std::string& option);
 

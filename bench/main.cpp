@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
   cli::addExec(app, &selected);
   cli::addMc(app, &selected);
   cli::addMerge(app, &selected);
+  cli::addCalibrate(app, &selected);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,48 @@
+#include "bench/calibrate.h"
+
+#include <utility>
+
+namespace pegaso {
+
+double smoothedRate(int64_t k, int64_t n) {
+  return (static_cast<double>(k) + 1) / (static_cast<double>(n) + 2);
+}
+
+SensorTally::SensorTally(std::vector<double> bin_edges) {
+  bins_.bin_edges = std::move(bin_edges);
+  for (auto& kind : bins_.rates) kind.assign(bins_.bin_edges.size(), SensorRates{});
+  bins_.validate();
+  for (auto& kind : counts_) kind.assign(bins_.bin_edges.size(), Counts{});
+}
+
+void SensorTally::add(PerceptKind kind, double confidence, bool holds, bool says_true) {
+  Counts& c = counts_[static_cast<int>(kind)][bins_.bin(confidence)];
+  if (holds) {
+    ++c.held;
+    c.held_said_true += says_true;
+  } else {
+    ++c.not_held;
+    c.not_held_said_true += says_true;
+  }
+}
+
+void SensorTally::add(const Domain& d, const State& truth, const Percepts& perceived) {
+  for (const Percept& p : perceived)
+    if (p.known())
+      add(p.kind, p.confidence, atomHolds(d, truth, p), p.value == PerceptValue::kTrue);
+    else
+      ++unknown_[static_cast<int>(p.kind)];
+}
+
+SensorModel SensorTally::estimate() const {
+  SensorModel m = bins_;
+  for (int k = 0; k < kPerceptKinds; ++k)
+    for (size_t b = 0; b < counts_[k].size(); ++b) {
+      const Counts& c = counts_[k][b];
+      m.rates[k][b] = {smoothedRate(c.held_said_true, c.held),
+                       smoothedRate(c.not_held_said_true, c.not_held), c.held, c.not_held};
+    }
+  return m;
+}
+
+}  // namespace pegaso
