@@ -9,6 +9,7 @@
 #include "reasoning/expected_probability.h"
 #include "reasoning/lumping.h"
 #include "reasoning/scratch.h"
+#include "reasoning/soft_bound.h"
 #include "reasoning/state_layer.h"
 
 namespace pegaso {
@@ -233,6 +234,7 @@ struct Forward {
   // Per state of the last depth: whether some history reaching it was
   // relabeled on the way (else its mass is that of the state alone).
   std::vector<char> mixed;
+  std::vector<char> drop;          // of the layer being expanded (soft_bound.h)
   std::vector<Entry> worlds;       // the initial worlds kept, as depth-0 prefixes
   std::vector<int> sizes;          // distinct states per depth
   std::vector<Transitions> moves;  // per step (the first plan.size() are this pass's)
@@ -269,7 +271,7 @@ struct DiagnosisTables {
 
 void forwardPass(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
                  const PerceptMatcher& matcher, const DeadPayloads& dead, int lump_from,
-                 Forward& f) {
+                 SoftBound* bound, Forward& f) {
   const size_t n = plan.size();
   const SettledFilter settled(d, plan, matcher);
   auto keep = [&](const auto& s, size_t depth) {
@@ -334,8 +336,10 @@ void forwardPass(const Domain& d, const FailureModel& m, const Belief& b, const 
                              o.exogenous.type != ExogenousType::kNone});
       mv.offsets[from + 1] = static_cast<int>(mv.branches.size());
     };
+    const bool dropping = bound && t > 0;
+    if (dropping) bound->mark(layer, f.mass, t, &f.drop);
     auto admit = [&](PackedState& s, int from, const Outcome&) {
-      if (!keep(s, t + 1)) return false;
+      if ((dropping && f.drop[from]) || !keep(s, t + 1)) return false;
       relabeled = lumping && (fresh ? dead.canonicalise(s, t + 1)
                                     : dead.canonicalise(s, layer.words(from), t + 1));
       return true;
@@ -406,18 +410,23 @@ Diagnosis diagnose(const Domain& d, const FailureModel& m, const Belief& b, cons
   return diagnoseLumping(d, m, b, plan, percepts, preference, k_alternatives, kLumpFromStates);
 }
 
-Diagnosis diagnoseLumping(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
-                          const Percepts& percepts, Preference preference, int k_alternatives,
-                          int lump_from, const SensorModel& sensor) {
+namespace {
+
+// diagnoseLumping with the percepts split, dropping states by `bound` if
+// set; *weakest: the weight of the (k+1)-th best leaf kept (0 if fewer).
+Diagnosis diagnoseSplit(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
+                        const Percepts& percepts, const SensorModel& sensor,
+                        const SplitPercepts& split, Preference preference, int k_alternatives,
+                        int lump_from, SoftBound* bound, double* weakest) {
   Diagnosis out;
   out.perceived = stateFromPercepts(d, percepts);
+  *weakest = 0;
   if (b.worlds.empty()) return out;
-  const SplitPercepts split = splitPercepts(sensor, percepts);
   const PerceptMatcher matcher(d, split.hard);
   const DeadPayloads dead(d, b, plan, percepts);
   Scratch<DiagnosisTables> tables;
   const Forward& f = tables->forward;
-  forwardPass(d, m, b, plan, matcher, dead, lump_from, tables->forward);
+  forwardPass(d, m, b, plan, matcher, dead, lump_from, bound, tables->forward);
   if (f.last.size() == 0) return out;  // unexplained
   std::vector<double>& likelihood = tables->likelihood;
   finalLikelihoods(d, sensor, split.soft, f.last, &likelihood);
@@ -471,12 +480,34 @@ Diagnosis diagnoseLumping(const Domain& d, const FailureModel& m, const Belief& 
                           ? literalGoalProbability(d, m, b, plan, stateLiterals(d, out.state))
                           : f.mass[node];
   out.state_posterior = mass * likelihood[node] / out.evidence;
-  for (int r : alt.best(static_cast<size_t>(k) + 1)) {
+  const std::vector<int> top = alt.best(static_cast<size_t>(k) + 1);
+  if (static_cast<int>(top.size()) == k + 1) *weakest = alt.final(top.back()).p;
+  for (int r : top) {
     Explanation x = explanation(alt, r);
     if (x.world == out.best.world && x.event == out.best.event) continue;
     if (static_cast<int>(out.alternatives.size()) < k) out.alternatives.push_back(std::move(x));
   }
   return out;
+}
+
+}  // namespace
+
+Diagnosis diagnoseLumping(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
+                          const Percepts& percepts, Preference preference, int k_alternatives,
+                          int lump_from, const SensorModel& sensor, bool drop_states) {
+  const SplitPercepts split = splitPercepts(sensor, percepts);
+  double weakest = 0;
+  // Dropping states needs the preference to rank by weight alone.
+  if (drop_states && !split.soft.empty() && preference == Preference::kMap && !b.worlds.empty()) {
+    const LikelihoodTable table(d, sensor, split.soft);
+    SoftBound bound(d, plan, table);
+    Diagnosis g = diagnoseSplit(d, m, b, plan, percepts, sensor, split, preference, k_alternatives,
+                                lump_from, &bound, &weakest);
+    g.dropped = bound.dropped();
+    if (bound.certifies(weakest, g.evidence)) return g;
+  }
+  return diagnoseSplit(d, m, b, plan, percepts, sensor, split, preference, k_alternatives,
+                       lump_from, nullptr, &weakest);
 }
 
 }  // namespace pegaso

@@ -47,6 +47,10 @@ struct Diagnosis {
   // The k most probable consistent leaves other than `best`, in the order
   // of `map`.
   std::vector<Explanation> alternatives;
+  // Under soft percepts and `map`: the bound on the weight of the leaves
+  // below the states dropped as negligible (soft_bound.h), at most 1e-13
+  // of the evidence; 0 when none were.
+  double dropped = 0;
   // When unexplained: the state the percepts describe, if they fix one
   // (the belief is reset to it).
   std::optional<State> perceived;
@@ -77,10 +81,12 @@ Diagnosis diagnose(const Domain& d, const FailureModel& m, const Belief& b, cons
 constexpr int kLumpFromStates = 1024;
 
 // diagnose, lumping from the first layer of at least lump_from states (0:
-// from the initial worlds on): for the tests, which need the lumped passes
-// on trees small enough to enumerate.
+// from the initial worlds on), dropping negligible states under soft
+// percepts unless drop_states is false: for the tests, which need the
+// lumped passes on trees small enough to enumerate, and the full pass.
 Diagnosis diagnoseLumping(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
                           const Percepts& percepts, Preference preference, int k_alternatives,
-                          int lump_from, const SensorModel& sensor = SensorModel::exact());
+                          int lump_from, const SensorModel& sensor = SensorModel::exact(),
+                          bool drop_states = true);
 
 }  // namespace pegaso

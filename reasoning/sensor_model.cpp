@@ -92,6 +92,18 @@ LikelihoodTable::LikelihoodTable(const Domain& d, const SensorModel& m, const Pe
   }
 }
 
+double LikelihoodTable::maxOn(int x) const {
+  const auto row = on_.begin() + static_cast<std::ptrdiff_t>(x) * (places_ + 1);
+  return *std::max_element(row, row + places_ + 1);
+}
+
+double LikelihoodTable::maxRest() const {
+  double l = *std::max_element(holding_.begin(), holding_.end()) *
+             *std::max_element(ee_.begin(), ee_.end());
+  for (const auto& f : clear_) l *= std::max(f[0], f[1]);
+  return l;
+}
+
 SplitPercepts splitPercepts(const SensorModel& m, const Percepts& ps) {
   SplitPercepts out;
   auto certain = [](double l) { return l == 0 || l == 1; };

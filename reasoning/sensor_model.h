@@ -76,6 +76,14 @@ class LikelihoodTable {
   // S: a State, or any type with its support, holding, ee and numPayloads.
   template <class S>
   double operator()(const S& s) const;
+  // The factor of payload x standing on `support` (kHeld: held), and the
+  // largest over its supports.
+  double on(int x, int support) const {
+    return on_[static_cast<size_t>(x) * (places_ + 1) + support + 1];
+  }
+  double maxOn(int x) const;
+  // The largest product of the holding, end effector and clear factors.
+  double maxRest() const;
 
  private:
   int places_ = 0;
@@ -94,7 +102,7 @@ double LikelihoodTable::operator()(const S& s) const {
   uint64_t occupied[2] = {0, 0};  // places are below 128 (state.h)
   for (int x = 0; x < s.numPayloads(); ++x) {
     const int y = s.support(x);
-    l *= on_[static_cast<size_t>(x) * (places_ + 1) + y + 1];
+    l *= on(x, y);
     if (y >= 0) occupied[y >> 6] |= uint64_t{1} << (y & 63);
   }
   for (size_t i = 0; i < clear_places_.size(); ++i) {

@@ -79,14 +79,18 @@ struct PackedState {
 class SettledFilter {
  public:
   SettledFilter(const Domain& d, const Plan& plan, const PerceptMatcher& literals)
-      : literals_(literals), settled_(plan.size() + 1) {
+      : literals_(literals), settled_(settledPayloads(d, plan)) {}
+  // Per depth 0 .. plan.size(), the payloads no step from there can move.
+  static std::vector<std::vector<int>> settledPayloads(const Domain& d, const Plan& plan) {
+    std::vector<std::vector<int>> settled(plan.size() + 1);
     std::vector<char> moved(d.numPayloads(), 0);
     for (size_t t = plan.size() + 1; t-- > 0;) {
       if (t < plan.size() && plan[t].type != ActionType::kGoTo && d.isPayload(plan[t].x))
         moved[plan[t].x] = 1;
       for (int x = 0; x < d.numPayloads(); ++x)
-        if (!moved[x]) settled_[t].push_back(x);
+        if (!moved[x]) settled[t].push_back(x);
     }
+    return settled;
   }
   // Whether s (a State or a PackedState) at `depth` may still agree.
   template <class S>

@@ -135,6 +135,7 @@ void BM_DiagnoseLikelihood(benchmark::State& st) {
   st.counters["probability"] = g.best.probability;
   st.counters["posterior"] = g.best.posterior;
   st.counters["state_posterior"] = g.state_posterior;
+  st.counters["dropped"] = g.dropped;
   st.SetComplexityN(st.range(0));
 }
 
