@@ -11,6 +11,8 @@ struct ControllerSpec {
   int max_depth = 12;
   int max_traces = 10000;
   std::string observe = "after_task";
+  double look_again_below = 0;  // look again while the state posterior is under this
+  int max_looks = 1;            // looks per observation, the first included
   bool operator==(const ControllerSpec&) const = default;
 };
 
