@@ -71,6 +71,12 @@ const char* beliefSourceName(BeliefSource b) {
   return "?";
 }
 
+bool lookedAgain(const TaskRecord& r) {
+  for (const Look& l : r.looks)
+    if (l.number > 1) return true;
+  return false;
+}
+
 StageSeconds& StageSeconds::operator+=(const StageSeconds& o) {
   physics += o.physics;
   planning += o.planning;
@@ -86,6 +92,8 @@ MonitorSettings MonitorSettings::fromSpec(const ControllerSpec& c, const ModelSp
   s.max_tasks = c.max_tasks;
   s.preference = parsePreference(model.preference);
   s.observe_each_action = c.observe == "after_action";
+  s.look_again_below = c.look_again_below;
+  s.max_looks = c.max_looks;
   return s;
 }
 
@@ -120,11 +128,8 @@ void Monitor::actAndLook(World& world, const State& believed, TaskRecord& r) con
     r.executed = static_cast<int>(i + 1);
     const bool last = i + 1 == trace.size();
     if (!last && !settings_.observe_each_action) continue;
-    r.observation = world.observe();
-    const auto t0 = std::chrono::steady_clock::now();
-    r.diagnosis = diagnoseFrom(
-        PlanKey{from, Plan(trace.begin() + first, trace.begin() + i + 1), r.observation.percepts});
-    r.reasoning_seconds += secondsSince(t0);
+    r.diagnosis =
+        lookAndDiagnose(world, from, Plan(trace.begin() + first, trace.begin() + i + 1), r);
     if (!r.diagnosis.consistent) break;
     chain.insert(chain.end(), r.diagnosis.best.event.begin(), r.diagnosis.best.event.end());
     p *= r.diagnosis.best.probability;
@@ -138,9 +143,33 @@ void Monitor::actAndLook(World& world, const State& believed, TaskRecord& r) con
   }
 }
 
+Diagnosis Monitor::lookAndDiagnose(World& world, const State& from, Plan since,
+                                   TaskRecord& r) const {
+  PlanKey key{from, std::move(since), {}};
+  for (int n = 1;; ++n) {
+    r.observation = world.observe();
+    const Percepts& seen = r.observation.percepts;
+    key.percepts.insert(key.percepts.end(), seen.begin(), seen.end());
+    const auto t0 = std::chrono::steady_clock::now();
+    Diagnosis g = diagnoseFrom(key);
+    r.reasoning_seconds += secondsSince(t0);
+    r.looks.push_back({r.observation, r.executed, n, g.consistent,
+                       g.consistent ? g.state_posterior : 0, g.state});
+    if (!lookAgain(g, n)) return g;
+  }
+}
+
+// An unexplained diagnosis is not looked at again: every leaf has
+// likelihood 0 under the looks so far, and a product with more looks'
+// likelihoods stays 0 (docs/design.md, "The second look").
+bool Monitor::lookAgain(const Diagnosis& g, int looks) const {
+  return g.consistent && looks < settings_.max_looks &&
+         g.state_posterior < settings_.look_again_below;
+}
+
 Diagnosis Monitor::diagnoseFrom(const PlanKey& k) const {
   return *diagnoses_.get(k, [&] {
-    return diagnose(domain_, model_, Belief::known(k.from), k.plan, k.percepts,
+    return diagnose(domain_, model_, Belief::known(k.from), k.plan, k.percepts, settings_.sensor,
                     settings_.preference, settings_.k_alternatives);
   });
 }

@@ -24,6 +24,7 @@
 #include "reasoning/failure_model.h"
 #include "reasoning/memo.h"
 #include "reasoning/scenario.h"
+#include "reasoning/sensor_model.h"
 
 namespace pegaso::controller {
 
@@ -39,6 +40,18 @@ enum class BeliefSource {
 };
 const char* beliefSourceName(BeliefSource b);  // "explained", "perceived", "expected"
 
+// One look at the scene and the diagnosis it took part in. Of the looks at
+// one point of the trace (docs/design.md, "The second look"), the n-th is
+// diagnosed with the percepts of the first n concatenated.
+struct Look {
+  Observation observation;
+  int executed = 0;            // the trace's actions executed before it
+  int number = 1;              // 1 for the first look at that point, 2 for the next, ...
+  bool consistent = false;     // whether that diagnosis explained the looks so far
+  double state_posterior = 0;  // its explained state's posterior (0 when unexplained)
+  State explained;             // its explained state (when consistent)
+};
+
 // One task of a run, as the controller saw it.
 struct TaskRecord {
   int index = 0;                      // 0, 1, ...
@@ -49,10 +62,16 @@ struct TaskRecord {
   int executed = 0;                   // the actions of the trace executed (all, unless given up)
   Observation observation;            // the last look
   Diagnosis diagnosis;                // of the last look, against the executed actions
+  // Every look, in order (the last is `observation`); the last one's number
+  // is how many looks `diagnosis` used.
+  std::vector<Look> looks;
   BeliefSource belief_source = BeliefSource::kExplained;
   State believed_after;          // the believed state after the task
   double reasoning_seconds = 0;  // choosing and diagnosing
 };
+
+// Whether r looked again somewhere: a look numbered 2 or more.
+bool lookedAgain(const TaskRecord& r);
 
 struct RunResult {
   StopReason stop = StopReason::kGoal;
@@ -73,6 +92,13 @@ struct MonitorSettings {
   // the rest of the trace as soon as what it sees is not the ideal progress;
   // after_task looks once, after the whole trace.
   bool observe_each_action = false;
+  // vision.sensor_model: the percepts' likelihoods (exact: the 0/1 one).
+  SensorModel sensor = SensorModel::exact();
+  // controller.look_again_below: while the explained state's posterior is
+  // under this, the monitor looks again, at most max_looks looks in all,
+  // and diagnoses with every look's percepts (0: one look).
+  double look_again_below = 0;
+  int max_looks = 1;
   // The scenario's controller block and its model's diagnosis preference.
   static MonitorSettings fromSpec(const ControllerSpec& c, const ModelSpec& model);
 };
@@ -94,8 +120,13 @@ class Monitor {
 
  private:
   // Executes r's trace from the believed state and looks (r.executed,
-  // observation, diagnosis).
+  // observation, looks, diagnosis).
   void actAndLook(World& world, const State& believed, TaskRecord& r) const;
+  // Looks after `since` from `from` and diagnoses, looking again while the
+  // settings ask for it (r.observation, looks, reasoning_seconds).
+  Diagnosis lookAndDiagnose(World& world, const State& from, Plan since, TaskRecord& r) const;
+  // Whether to look again after `looks` looks at one point gave g.
+  bool lookAgain(const Diagnosis& g, int looks) const;
   // The diagnosis of k's percepts after its plan from its state, remembered.
   Diagnosis diagnoseFrom(const PlanKey& k) const;
   // The belief after r, and where it came from.

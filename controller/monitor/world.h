@@ -60,7 +60,9 @@ class World {
   // Executes a primitive action, blindly: its outcome is the world's
   // business. Throws WorldFault when the world can no longer be trusted.
   virtual void execute(const Action& a) = 0;
-  // Looks at the scene now.
+  // Looks at the scene now. Each call is a look of its own: called again
+  // with no action between, a world with noise draws it afresh (the
+  // monitor's second look, docs/design.md).
   virtual Observation observe() = 0;
   // What really happened so far (for the bench's record, never the monitor's).
   virtual Truth truth() const = 0;
