@@ -84,6 +84,32 @@ void diagnosisLine(std::ostream& o, const json& t) {
   o << "</ol>\n";
 }
 
+// A task that looked again (docs/design.md, "The second look"): each look,
+// its percepts that disagree with what its point finally explained, and
+// the explained state's posterior after it.
+void looksTable(std::ostream& o, const json& t) {
+  if (!t.contains("looks")) return;
+  o << "<table class=\"looks\">\n<tr><th>look</th><th>after action</th><th>known percepts</th>"
+    << "<th>disagreeing with the explained state</th><th>state posterior after it</th></tr>\n";
+  for (const json& l : t["looks"]) {
+    std::string disagreeing = "unexplained";
+    if (!l["disagreeing"].is_null()) {
+      disagreeing.clear();
+      for (const json& p : l["disagreeing"])
+        disagreeing += (disagreeing.empty() ? "" : " ") + std::string("<code>") +
+                       esc(p["percept"]) + " = " + std::to_string(p["value"].get<int>()) +
+                       "</code>";
+      if (disagreeing.empty()) disagreeing = "none";
+    }
+    o << "<tr><td>" << l["number"].get<int>() << "</td><td>" << l["executed"].get<int>()
+      << "</td><td>" << l["known_percepts"].get<int>() << "</td><td>" << disagreeing << "</td><td>"
+      << (l["consistent"].get<bool>() ? html::number(l["state_posterior"].get<double>())
+                                      : std::string("unexplained"))
+      << "</td></tr>\n";
+  }
+  o << "</table>\n";
+}
+
 void taskSection(std::ostream& o, const json& t) {
   const int index = t["index"].get<int>();
   o << "<section class=\"task\" id=\"task-" << index << "\" data-index=\"" << index
@@ -97,6 +123,7 @@ void taskSection(std::ostream& o, const json& t) {
   html::instances(o, t);
   html::frames(o, t["frames"]);
   diagnosisLine(o, t);
+  looksTable(o, t);
   o << "<div class=\"compare\">\n";
   html::histories(o, t["true_history"], t["diagnosis"]["history"], "true history",
                   "diagnosed history");

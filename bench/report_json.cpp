@@ -5,6 +5,7 @@
 #include "bench/mc/score.h"
 #include "bench/mc/tally.h"
 #include "bench/scenario/state_json.h"
+#include "reasoning/percept.h"
 
 namespace pegaso::report {
 namespace {
@@ -76,6 +77,40 @@ json diagnosisJson(const Domain& d, const Diagnosis& g) {
           {"alternatives", alternatives}};
 }
 
+// The known percepts of ps that s contradicts, as pegaso perceive prints percepts.
+json disagreeingJson(const Domain& d, const State& s, const Percepts& ps) {
+  json j = json::array();
+  for (const Percept& p : mistaken(d, s, ps))
+    j.push_back({{"percept", toString(d, p)},
+                 {"value", p.value == PerceptValue::kTrue ? 1 : 0},
+                 {"confidence", p.confidence}});
+  return j;
+}
+
+// Each look of a task (docs/design.md, "The second look"): when it was
+// taken, the diagnosis it took part in, and its known percepts against the
+// state its look point finally explained (null when that is unexplained).
+json looksJson(const Domain& d, const controller::TaskRecord& t) {
+  json j = json::array();
+  for (size_t i = 0; i < t.looks.size(); ++i) {
+    const controller::Look& l = t.looks[i];
+    size_t last = i;  // the last look at l's point
+    while (last + 1 < t.looks.size() && t.looks[last + 1].number > 1) ++last;
+    const controller::Look& explaining = t.looks[last];
+    int known = 0;
+    for (const Percept& p : l.observation.percepts) known += p.known();
+    j.push_back({{"executed", l.executed},
+                 {"number", l.number},
+                 {"consistent", l.consistent},
+                 {"state_posterior", l.consistent ? json(l.state_posterior) : json(nullptr)},
+                 {"known_percepts", known},
+                 {"disagreeing", explaining.consistent ? disagreeingJson(d, explaining.explained,
+                                                                         l.observation.percepts)
+                                                       : json(nullptr)}});
+  }
+  return j;
+}
+
 json framesJson(const std::vector<CameraFrames>& frames, bool physics) {
   if (!physics) return nullptr;
   json j = json::object();
@@ -90,26 +125,30 @@ json taskJson(const Domain& d, const RunRecord& r, size_t i) {
   const mc::TaskScore scored = mc::scoreTask(t, before, now);
   StageSeconds seconds = since(now.seconds, before.seconds);
   seconds.reasoning += t.reasoning_seconds;
-  return {{"index", t.index},
-          {"task", t.chosen.task},
-          {"trace", planJson(d, t.chosen.trace)},
-          {"executed", t.executed},
-          {"ep", t.chosen.ep},
-          {"progress", t.chosen.progress},
-          {"beaten", instancesJson(d, t.beaten)},
-          {"refused", instancesJson(d, t.refused)},
-          {"believed_before", toJson(d, t.believed_before)},
-          {"true_history", toStrings(d, scored.truth)},
-          {"observed_state", t.observation.state ? toJson(d, *t.observation.state) : json(nullptr)},
-          {"diagnosis", diagnosisJson(d, t.diagnosis)},
-          {"belief_source", controller::beliefSourceName(t.belief_source)},
-          {"believed_state", toJson(d, t.believed_after)},
-          {"true_state", toJson(d, now.state)},
-          {"history_correct", scored.history_correct},
-          {"state_correct", scored.state_correct},
-          {"mismatches", mismatchesJson(now.mismatches, before.mismatches.size())},
-          {"frames", framesJson(r.after[i].frames, r.world == "physics")},
-          {"seconds", secondsJson(seconds)}};
+  json j = {
+      {"index", t.index},
+      {"task", t.chosen.task},
+      {"trace", planJson(d, t.chosen.trace)},
+      {"executed", t.executed},
+      {"ep", t.chosen.ep},
+      {"progress", t.chosen.progress},
+      {"beaten", instancesJson(d, t.beaten)},
+      {"refused", instancesJson(d, t.refused)},
+      {"believed_before", toJson(d, t.believed_before)},
+      {"true_history", toStrings(d, scored.truth)},
+      {"observed_state", t.observation.state ? toJson(d, *t.observation.state) : json(nullptr)},
+      {"diagnosis", diagnosisJson(d, t.diagnosis)},
+      {"belief_source", controller::beliefSourceName(t.belief_source)},
+      {"believed_state", toJson(d, t.believed_after)},
+      {"true_state", toJson(d, now.state)},
+      {"history_correct", scored.history_correct},
+      {"state_correct", scored.state_correct},
+      {"mismatches", mismatchesJson(now.mismatches, before.mismatches.size())},
+      {"frames", framesJson(r.after[i].frames, r.world == "physics")},
+      {"seconds", secondsJson(seconds)}};
+  // Only a task that looked again has its looks: one look is `observed_state`.
+  if (controller::lookedAgain(t)) j["looks"] = looksJson(d, t);
+  return j;
 }
 
 std::string fixed(double v) {

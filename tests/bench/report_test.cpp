@@ -1,6 +1,7 @@
 // The run report from hand-made records, for what a shipped run rarely
 // shows: a world's fault in the middle of a task, an unexplained
-// observation, a misdiagnosis, and names and messages that HTML must escape.
+// observation, a misdiagnosis, names and messages that HTML must escape,
+// and a task that looked again (docs/design.md, "The second look").
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -124,6 +125,54 @@ TEST(RunReport, EveryTextIsEscaped) {
   const std::string html = report::reportHtml(report::reportJson(w.s, w.d, w.goal, r));
   EXPECT_THAT(html, Not(HasSubstr("<script")));
   EXPECT_THAT(html, HasSubstr("data-task=\"&lt;script&gt;x&lt;/script&gt;\""));
+}
+
+// oneTask of the ideal history, believed and true w.moved, looked at twice
+// (the first look missing p1 on l2, explained as s0) or once.
+report::RunRecord lookedAt(const Single& w, bool twice) {
+  report::RunRecord r = oneTask(w, kIdeal, kIdeal, w.moved, w.moved);
+  controller::TaskRecord& t = r.result.tasks[0];
+  t.diagnosis.state = w.moved;
+  t.diagnosis.state_posterior = 0.96875;
+  Percepts first = perceptsOf(w.d, w.moved);
+  for (Percept& p : first)
+    if (p == Percept::isOn(*w.d.find("p1"), *w.d.find("l2"), PerceptValue::kTrue))
+      p = Percept::isOn(p.x, p.y, PerceptValue::kFalse, 0.625);
+  if (twice) t.looks.push_back({{first, std::nullopt}, 3, 1, true, 0.375, w.s0});
+  t.looks.push_back(
+      {{perceptsOf(w.d, w.moved), w.moved}, 3, twice ? 2 : 1, true, 0.96875, w.moved});
+  t.observation = t.looks.back().observation;
+  return r;
+}
+
+TEST(RunReport, EachLookOfATaskThatLookedAgain) {
+  Single w;
+  const nlohmann::json j = report::reportJson(w.s, w.d, w.goal, lookedAt(w, true));
+  const nlohmann::json& looks = j["tasks"][0]["looks"];
+  ASSERT_EQ(looks.size(), 2u);
+  EXPECT_EQ(looks[0]["number"], 1);
+  EXPECT_EQ(looks[1]["number"], 2);
+  EXPECT_EQ(looks[0]["executed"], 3);
+  EXPECT_EQ(looks[0]["state_posterior"], 0.375);
+  EXPECT_EQ(looks[1]["state_posterior"], 0.96875);
+  EXPECT_EQ(looks[0]["known_percepts"], perceptsOf(w.d, w.moved).size());
+  // Against the state the second look explained, not the first one's.
+  ASSERT_EQ(looks[0]["disagreeing"].size(), 1u);
+  EXPECT_EQ(looks[0]["disagreeing"][0]["percept"], "isOn(p1,l2)");
+  EXPECT_EQ(looks[0]["disagreeing"][0]["value"], 0);
+  EXPECT_EQ(looks[0]["disagreeing"][0]["confidence"], 0.625);
+  EXPECT_EQ(looks[1]["disagreeing"], nlohmann::json::array());
+  const std::string html = report::reportHtml(j);
+  EXPECT_THAT(html, HasSubstr("<table class=\"looks\">"));
+  EXPECT_THAT(html, HasSubstr("<code>isOn(p1,l2) = 0</code>"));
+  EXPECT_THAT(html, HasSubstr("<td>0.375</td>"));
+}
+
+TEST(RunReport, OneLookAddsNoLooks) {
+  Single w;
+  const nlohmann::json j = report::reportJson(w.s, w.d, w.goal, lookedAt(w, false));
+  EXPECT_FALSE(j["tasks"][0].contains("looks"));
+  EXPECT_THAT(report::reportHtml(j), Not(HasSubstr("class=\"looks\"")));
 }
 
 }  // namespace
