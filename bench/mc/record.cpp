@@ -92,7 +92,10 @@ std::string toJsonLine(const RunRecord& r) {
   Json j;
   writeKeys(j, r, kRunHeadKeys);
   j["tasks"] = Json::array();
-  for (const TaskResult& t : r.tasks) j["tasks"].push_back(write(t, kTaskKeys));
+  for (const TaskResult& t : r.tasks) {
+    j["tasks"].push_back(write(t, kTaskKeys));
+    if (t.looks) j["tasks"].back()["looks"] = *t.looks;
+  }
   Json injected;
   for (int k = 0; k < kKinds; ++k)
     injected[kindName(static_cast<Kind>(k))] = write(r.injected[k], kTallyKeys);
@@ -105,7 +108,10 @@ std::string toJsonLine(const RunRecord& r) {
 RunRecord fromJson(const nlohmann::json& j) {
   RunRecord r;
   readKeys(j, r, kRunHeadKeys);
-  for (const auto& t : j.at("tasks")) r.tasks.push_back(read<TaskResult>(t, kTaskKeys));
+  for (const auto& t : j.at("tasks")) {
+    r.tasks.push_back(read<TaskResult>(t, kTaskKeys));
+    if (t.contains("looks")) r.tasks.back().looks = field<int>(t, "looks");
+  }
   for (int k = 0; k < kKinds; ++k)
     r.injected[k] = read<Tally>(j.at("injected").at(kindName(static_cast<Kind>(k))), kTallyKeys);
   readKeys(j, r, kRunTailKeys);

@@ -27,6 +27,9 @@ struct TaskResult {
   double optimal = 0;            // the Bayes-optimal history accuracy, believed model
   double optimal_true = 0;       // the same under the injection model (the true one)
   int mismatches = 0;            // realisation mismatches during the task
+  // The looks of a task that looked again (docs/design.md, "The second
+  // look"); none, and no key in its line, when it looked once at each point.
+  std::optional<int> looks;
 };
 
 // Kinds of injected events: a failed control action by type, then nature's.

@@ -83,6 +83,7 @@ TaskResult Trial::score(const controller::TaskRecord& t, const Truth& before,
   std::tie(r.optimal, r.optimal_true) =
       *optimal_.get(PlanKey{t.believed_before, t.chosen.trace, {}}, [&] { return optimal(t); });
   r.mismatches = static_cast<int>(now.mismatches.size() - before.mismatches.size());
+  if (controller::lookedAgain(t)) r.looks = static_cast<int>(t.looks.size());
   return r;
 }
 

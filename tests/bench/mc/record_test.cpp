@@ -66,6 +66,18 @@ TEST(RunRecord, NoFaultIsNull) {
   EXPECT_NE(toJsonLine(r).find("\"sim_fault\":null"), std::string::npos);
 }
 
+TEST(RunRecord, LooksOnlyWhenATaskLookedAgain) {
+  RunRecord r = sample();
+  EXPECT_EQ(toJsonLine(r).find("\"looks\""), std::string::npos);
+  r.tasks[1].looks = 3;
+  const std::string line = toJsonLine(r);
+  EXPECT_NE(line.find("\"mismatches\":2,\"looks\":3}"), std::string::npos) << line;
+  const RunRecord back = fromJson(nlohmann::json::parse(line));
+  EXPECT_FALSE(back.tasks[0].looks.has_value());
+  EXPECT_EQ(back.tasks[1].looks, 3);
+  EXPECT_EQ(toJsonLine(back), line);
+}
+
 TEST(RunRecord, AMissingKeyIsAnError) {
   auto j = nlohmann::json::parse(toJsonLine(sample()));
   j.erase("injected");
