@@ -12,32 +12,21 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <random>
 #include <sstream>
-#include <stdexcept>
 #include <string>
 
-#include "bench/arrange_scene.h"
-#include "bench/calibrate.h"
+#include "bench/calibrate_scene.h"
 #include "bench/command.h"
 #include "bench/output.h"
-#include "bench/perceive_scene.h"
-#include "bench/random_state.h"
 #include "bench/scenario/field.h"
 #include "bench/scenario/sensor_yaml.h"
 #include "bench/scenario/yaml.h"
 #include "reasoning/error.h"
-#include "sim/renderer.h"
-#include "sim/world.h"
-#include "vision/perceiver.h"
 
 namespace pegaso::cli {
 namespace {
 
 constexpr int64_t kMaxSamples = 1000000;
-// Draws that find no room or no arm pose are drawn again, this many times
-// per sample at most.
-constexpr int64_t kDrawsPerSample = 20;
 
 struct CalibrateOptions {
   std::string scenario, samples, out;
@@ -62,41 +51,6 @@ vision::NoiseSpec noiseOption(const std::string& text) {
   return n;
 }
 
-struct Calibration {
-  SensorModel model;
-  std::array<int64_t, kPerceptKinds> unknown{};  // per kind
-  int64_t redrawn = 0;                           // draws the world had no room or arm pose for
-};
-
-Calibration calibrate(const ScenarioFile& s, int64_t samples, uint64_t seed) {
-  sim::World world(s, s.sim, s.vision, seed);
-  world.settle();
-  sim::Renderer renderer(world.model());
-  const vision::Perceiver perceiver(visionScene(s, world));
-  std::mt19937_64 draws(seed), noise(seed ^ 0x9e3779b97f4a7c15ULL);
-  SensorTally tally;
-  Calibration c;
-  for (int64_t done = 0; done < samples;) {
-    if (c.redrawn > kDrawsPerSample * samples)
-      throw std::runtime_error("calibrate: " + std::to_string(c.redrawn) +
-                               " random arrangements had no room or no arm pose");
-    const Towers t = randomTowers(s, draws);
-    try {
-      arrangeScene(world, s, t, draws());
-    } catch (const std::runtime_error&) {
-      ++c.redrawn;  // no room on the ground or no arm pose for this draw
-      continue;
-    }
-    const State truth = world.trueState();
-    const std::vector<vision::View> views = renderViews(renderer, world, s, &noise);
-    tally.add(world.domain(), truth, perceiver.perceive(views, &truth).percepts);
-    ++done;
-  }
-  c.model = tally.estimate();
-  for (int k = 0; k < kPerceptKinds; ++k) c.unknown[k] = tally.unknown(static_cast<PerceptKind>(k));
-  return c;
-}
-
 std::string fileComment(const ScenarioFile& s, int64_t samples, uint64_t seed) {
   std::ostringstream o;
   o << "pegaso sensor model (docs/scenario-format.md, \"Sensor model files\")\n"
@@ -110,7 +64,7 @@ std::string fileComment(const ScenarioFile& s, int64_t samples, uint64_t seed) {
   return o.str();
 }
 
-nlohmann::json toJson(const Calibration& c, const std::string& out, int64_t samples) {
+nlohmann::json toJson(const SceneCalibration& c, const std::string& out, int64_t samples) {
   nlohmann::json kinds = nlohmann::json::object();
   for (const auto& k : kSensorKinds) {
     nlohmann::json bins = nlohmann::json::array();
@@ -126,7 +80,7 @@ nlohmann::json toJson(const Calibration& c, const std::string& out, int64_t samp
   return {{"out", out}, {"samples", samples}, {"redrawn", c.redrawn}, {"rates", kinds}};
 }
 
-std::string toText(const Calibration& c, const std::string& out, int64_t samples) {
+std::string toText(const SceneCalibration& c, const std::string& out, int64_t samples) {
   std::ostringstream o;
   o << samples << " arrangements (" << c.redrawn << " redrawn) -> " << out << "\n"
     << "kind       bin            true  P(1|true)    false  P(1|false)\n";
@@ -158,7 +112,7 @@ int runCalibrate(const CalibrateOptions& o) {
   if (out.filename().empty() || std::filesystem::is_directory(out))
     throw InputError("--out: expected a file name, got " + quoted(o.out));
   checkOutputFolder(out.parent_path().empty() ? "." : out.parent_path(), "--out");
-  const Calibration c = calibrate(s, samples, seed);
+  const SceneCalibration c = calibrateScene(s, samples, seed);
   // Everything is computed before the file is written, atomically.
   writeFileAtomic(out, dumpSensorModelYaml(c.model, fileComment(s, samples, seed)));
   std::cout << (o.json ? toJson(c, o.out, samples).dump() + "\n" : toText(c, o.out, samples))
