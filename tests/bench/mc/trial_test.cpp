@@ -104,5 +104,26 @@ TEST(Trial, AnythingElseAWorldThrowsIsASimFaultToo) {
   EXPECT_TRUE(r.tasks.empty());
 }
 
+TEST(Trial, ATaskThatLookedAgainRecordsItsLooks) {
+  // A weak vision (says 1 for 70% of the atoms that hold, 20% of the
+  // others): the model world's exact looks leave the state in doubt.
+  ScenarioFile s = pallet();
+  for (auto& kind : s.vision.sensor_model.rates) kind[0] = {0.7, 0.2, 0, 0};
+  s.controller.max_looks = 3;
+  const RunRecord once = Trial(s, modelWorldFactory(s)).run(0, 321);
+  s.controller.look_again_below = 0.9;
+  const RunRecord again = Trial(s, modelWorldFactory(s)).run(0, 321);
+  ASSERT_FALSE(once.tasks.empty());
+  for (const TaskResult& t : once.tasks) EXPECT_FALSE(t.looks.has_value());
+  int looked_again = 0;
+  for (const TaskResult& t : again.tasks) {
+    if (!t.looks) continue;
+    ++looked_again;
+    EXPECT_GE(*t.looks, 2);
+    EXPECT_LE(*t.looks, 3);
+  }
+  EXPECT_GT(looked_again, 0);
+}
+
 }  // namespace
 }  // namespace pegaso::mc
