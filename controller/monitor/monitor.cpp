@@ -153,6 +153,9 @@ Diagnosis Monitor::lookAndDiagnose(World& world, const State& from, Plan since,
     const auto t0 = std::chrono::steady_clock::now();
     Diagnosis g = diagnoseFrom(key);
     r.reasoning_seconds += secondsSince(t0);
+    // Looks that disagree past explaining: believe what the last one
+    // fixes, as after a single unexplained look.
+    if (!g.consistent && n > 1) g.perceived = stateFromPercepts(domain_, seen);
     r.looks.push_back({r.observation, r.executed, n, g.consistent,
                        g.consistent ? g.state_posterior : 0, g.state});
     if (!lookAgain(g, n)) return g;

@@ -191,6 +191,12 @@ TEST_F(SecondLook, TheExactModelWantsEveryLookToAgree) {
   EXPECT_EQ(disagreeing.observed, 2);
   EXPECT_TRUE(u.looks[0].consistent);
   EXPECT_FALSE(u.diagnosis.consistent);
+  // Two looks that fix different states: the last one is believed.
+  LookingWorld moved_back(d, {right(), sparse(initial)}, initial);
+  const TaskRecord v = task(moved_back);
+  EXPECT_FALSE(v.diagnosis.consistent);
+  EXPECT_EQ(v.belief_source, BeliefSource::kPerceived);
+  EXPECT_EQ(v.believed_after, initial);
 }
 
 TEST_F(SecondLook, AnUnexplainedLookIsNotTakenAgain) {
