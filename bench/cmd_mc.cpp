@@ -24,7 +24,6 @@
 #include "bench/mc/store.h"
 #include "bench/mc_cli.h"
 #include "bench/output.h"
-#include "bench/physics_world.h"
 #include "bench/scenario/yaml.h"
 #include "reasoning/error.h"
 
@@ -44,17 +43,6 @@ struct McOptions {
 };
 
 int64_t defaultJobs() { return std::max(1u, std::thread::hardware_concurrency()); }
-
-// The physics world of each run. Worlds are built one at a time: MuJoCo's
-// renderer loads its OpenGL entry points into process-wide pointers as it
-// makes a context; stepping, rendering and perceiving run in parallel.
-mc::WorldFactory physicsWorldFactory(const ScenarioFile& s) {
-  auto building = std::make_shared<std::mutex>();
-  return [&s, building](const Domain&, uint64_t seed) -> std::unique_ptr<controller::World> {
-    std::lock_guard lock(*building);
-    return std::make_unique<PhysicsWorld>(s, seed);
-  };
-}
 
 // The summary and the progress bar's counts, as runs come in order.
 struct Recorder {
@@ -109,8 +97,7 @@ int mc(const McOptions& o) {
   const fs::path out = o.out.empty() ? fs::path("out") / s.name / "mc" : fs::path(o.out);
   checkOutputFolder(out, o.out.empty() ? "the output folder" : "--out");
   mc::checkFolder(out, p, o.resume);
-  const mc::WorldFactory factory =
-      o.world == "physics" ? physicsWorldFactory(s) : mc::modelWorldFactory(s);
+  const mc::WorldFactory factory = worldFactory(s, o.world);
   std::vector<std::unique_ptr<mc::Trial>> trials;
   for (int64_t t = 0; t < jobs; ++t) trials.push_back(std::make_unique<mc::Trial>(s, factory));
 

@@ -28,6 +28,7 @@ void addExec(CLI::App& app, Runner* selected);
 void addMc(CLI::App& app, Runner* selected);
 void addMerge(CLI::App& app, Runner* selected);
 void addCalibrate(CLI::App& app, Runner* selected);
+void addSweep(CLI::App& app, Runner* selected);
 
 // The values of the command line that CLI11 takes as plain text, checked
 // here (cmd_args.cpp); each throws InputError("--option: ...") when bad.

@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   cli::addMc(app, &selected);
   cli::addMerge(app, &selected);
   cli::addCalibrate(app, &selected);
+  cli::addSweep(app, &selected);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -10,6 +12,7 @@
 #include "bench/command.h"
 #include "bench/mc_report_html.h"
 #include "bench/output.h"
+#include "bench/physics_world.h"
 #include "reasoning/error.h"
 
 namespace pegaso::cli {
@@ -57,6 +60,15 @@ std::optional<std::string> writeReport(const std::filesystem::path& dir,
 }
 
 }  // namespace
+
+mc::WorldFactory worldFactory(const ScenarioFile& s, const std::string& world) {
+  if (world != "physics") return mc::modelWorldFactory(s);
+  auto building = std::make_shared<std::mutex>();
+  return [&s, building](const Domain&, uint64_t seed) -> std::unique_ptr<controller::World> {
+    std::lock_guard lock(*building);
+    return std::make_unique<PhysicsWorld>(s, seed);
+  };
+}
 
 void GateOptions::addTo(CLI::App* cmd) {
   cmd->add_option("--min-state-accuracy", state_accuracy,

@@ -1,7 +1,7 @@
-// What `pegaso mc` and `pegaso merge` share (docs/design.md, "Monte Carlo"):
-// the gate options, and finishing an MC's folder: summary.json, then its
-// page report.html, the summary printed, the gates checked (exit 3 when one
-// fails).
+// What `pegaso mc`, `pegaso merge` and `pegaso sweep` share (docs/design.md,
+// "Monte Carlo"): the worlds of the runs, the gate options, and finishing an
+// MC's folder: summary.json, then its page report.html, the summary
+// printed, the gates checked (exit 3 when one fails).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -10,8 +10,17 @@
 #include <vector>
 
 #include "bench/mc/summary.h"
+#include "bench/mc/trial.h"
+#include "bench/scenario/scenario_file.h"
 
 namespace pegaso::cli {
+
+// The world of each run of scenario `s` (which must outlive the factory):
+// "physics", a PhysicsWorld, built one at a time (MuJoCo's renderer loads
+// its OpenGL entry points into process-wide pointers as it makes a
+// context; stepping, rendering and perceiving run in parallel), or
+// "model", mc::modelWorldFactory.
+mc::WorldFactory worldFactory(const ScenarioFile& s, const std::string& world);
 
 // --min-state-accuracy, --min-history-accuracy, --min-goal-rate.
 struct GateOptions {
