@@ -4,8 +4,8 @@
 
 namespace pegaso {
 
-double smoothedRate(int64_t k, int64_t n) {
-  return (static_cast<double>(k) + 1) / (static_cast<double>(n) + 2);
+double smoothedRate(int64_t k, int64_t n, double prior) {
+  return (static_cast<double>(k) + 2 * prior) / (static_cast<double>(n) + 2);
 }
 
 SensorTally::SensorTally(std::vector<double> bin_edges) {
@@ -36,12 +36,21 @@ void SensorTally::add(const Domain& d, const State& truth, const Percepts& perce
 
 SensorModel SensorTally::estimate() const {
   SensorModel m = bins_;
-  for (int k = 0; k < kPerceptKinds; ++k)
+  for (int k = 0; k < kPerceptKinds; ++k) {
+    Counts all;  // the kind over every bin: the prior of its thin bins
+    for (const Counts& c : counts_[k]) {
+      all.held += c.held, all.held_said_true += c.held_said_true;
+      all.not_held += c.not_held, all.not_held_said_true += c.not_held_said_true;
+    }
+    const double if_true = smoothedRate(all.held_said_true, all.held, 0.5);
+    const double if_false = smoothedRate(all.not_held_said_true, all.not_held, 0.5);
     for (size_t b = 0; b < counts_[k].size(); ++b) {
       const Counts& c = counts_[k][b];
-      m.rates[k][b] = {smoothedRate(c.held_said_true, c.held),
-                       smoothedRate(c.not_held_said_true, c.not_held), c.held, c.not_held};
+      m.rates[k][b] = {smoothedRate(c.held_said_true, c.held, if_true),
+                       smoothedRate(c.not_held_said_true, c.not_held, if_false), c.held,
+                       c.not_held};
     }
+  }
   return m;
 }
 

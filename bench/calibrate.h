@@ -19,8 +19,10 @@ namespace pegaso {
 // The bins `pegaso calibrate` uses by default (upper edges).
 inline const std::vector<double> kDefaultSensorBins{0.5, 0.8, 0.95, 1.0};
 
-// A rate from k of n, smoothed so that it is never 0 or 1: (k + 1) / (n + 2).
-double smoothedRate(int64_t k, int64_t n);
+// A rate from k of n, smoothed towards `prior` (in (0, 1)) so that it is
+// never 0 or 1: (k + 2 prior) / (n + 2), the mean of a Beta prior of mean
+// `prior` worth two samples.
+double smoothedRate(int64_t k, int64_t n, double prior);
 
 class SensorTally {
  public:
@@ -35,7 +37,9 @@ class SensorTally {
 
   // The rates, smoothed, with their counts: count_true (count_false) the
   // percepts whose atom held (did not), says_true_if_true (_if_false) the
-  // smoothed share of them that said 1.
+  // share of them that said 1, smoothed towards the kind's share over all
+  // bins (itself smoothed towards 1/2): a bin few percepts fell in reads
+  // close to its kind, an empty one as its kind.
   SensorModel estimate() const;
   // The unknown percepts of a kind that add() was given.
   int64_t unknown(PerceptKind kind) const { return unknown_[static_cast<int>(kind)]; }

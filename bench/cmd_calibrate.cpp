@@ -60,7 +60,8 @@ std::string fileComment(const ScenarioFile& s, int64_t samples, uint64_t seed) {
     << formatNumber(s.vision.noise.depth_sigma) << " m\n"
     << "bins: the upper edges of the confidence bins; per kind one entry per bin:\n"
     << "count_true (count_false) known percepts whose atom held (did not), and\n"
-    << "says_true_if_true (_if_false) = (k + 1) / (n + 2) of the n of them, k said 1";
+    << "says_true_if_true (_if_false) = (k + 2 q) / (n + 2) of the n of them, k said 1, "
+       "q the kind's (K + 1) / (N + 2) over all bins";
   return o.str();
 }
 

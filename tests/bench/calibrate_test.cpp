@@ -96,11 +96,16 @@ TEST(SensorTally, SmoothsSoNoRateIsZeroOrOne) {
   }
   const SensorModel m = t.estimate();
   const SensorRates& high = m.rates[static_cast<int>(PerceptKind::kIsOn)][2];
-  EXPECT_DOUBLE_EQ(high.says_true_if_true, 51.0 / 52);
-  EXPECT_DOUBLE_EQ(high.says_true_if_false, 1.0 / 52);
+  // Towards the kind's own share over every bin, (50 + 1) / (50 + 2) and 1 / 52.
+  EXPECT_DOUBLE_EQ(high.says_true_if_true, (50 + 2 * 51.0 / 52) / 52);
+  EXPECT_DOUBLE_EQ(high.says_true_if_false, (0 + 2 * 1.0 / 52) / 52);
+  // A bin of isOn that nothing fell in reads as isOn over all bins.
+  const SensorRates& thin = m.rates[static_cast<int>(PerceptKind::kIsOn)][0];
+  EXPECT_DOUBLE_EQ(thin.says_true_if_true, 51.0 / 52);
+  EXPECT_DOUBLE_EQ(thin.says_true_if_false, 1.0 / 52);
   EXPECT_EQ(high.count_true, 50);
   EXPECT_EQ(high.count_false, 50);
-  // A bin nothing fell in says nothing: 1/2 either way, no counts.
+  // A kind nothing fell in says nothing: 1/2 either way, no counts.
   const SensorRates& empty = m.rates[static_cast<int>(PerceptKind::kIsClear)][0];
   EXPECT_EQ(empty, (SensorRates{0.5, 0.5, 0, 0}));
 }
