@@ -6,7 +6,8 @@
 # Markdown name (looked for beside its file, then at the root). `*` and
 # `<placeholder>` are globs. Names with no_such in them, and lines marked
 # `doc_paths: ignore` (a file name a test gives text it never reads), are
-# meant not to exist. The theory, the task language, the scenario format and
+# meant not to exist, as are the bare names of the files commands write
+# (`outputs` below). The theory, the task language, the scenario format and
 # the design are docs/*.md: a path into a `spec` folder, or an upper-case
 # design file at the root, is reported wherever it appears.
 #
@@ -43,13 +44,16 @@ exists() {
   return 1
 }
 
+outputs=' sweep.md '  # written by pegaso sweep into its --out folder
+
 checked=0 missing=0
 for file in "${files[@]}"; do
   [ -f "$file" ] || continue
   ignored=" $(grep -n 'doc_paths: ignore' "$file" | cut -d: -f1 | tr '\n' ' ' || true) "
   while IFS=: read -r line path; do
     while [[ $path == *. ]]; do path=${path%.}; done
-    [[ -z $path || $path == *no_such* || $ignored == *" $line "* ]] && continue
+    [[ -z $path || $path == *no_such* || $ignored == *" $line "* || $outputs == *" $path "* ]] &&
+      continue
     checked=$((checked + 1))
     if [[ $path == "$banned_spec"* || $path == "$banned_design" ]]; then
       :  # never cited, even if such a file existed
