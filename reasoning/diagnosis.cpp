@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 
 #include "reasoning/error.h"
 #include "reasoning/expected_probability.h"
@@ -206,18 +207,18 @@ Percepts stateLiterals(const Domain& d, const State& s) {
   return literals;
 }
 
-// P(soft | s) for each state of the last depth (1 when there are none: the
-// hard percepts alone decided which states agree). A lumped node stands for
-// its class, whose states the percepts cannot tell apart (lumping.h).
-void finalLikelihoods(const Domain& d, const SensorModel& sensor, const Percepts& soft,
-                      const StateLayer& last, std::vector<double>* out) {
+// P(soft | s) for each state of the last depth (1 with no soft percepts,
+// `likelihood` null: the hard percepts alone decided which states agree). A
+// lumped node stands for its class, whose states the percepts cannot tell
+// apart (lumping.h).
+void finalLikelihoods(const LikelihoodTable* likelihood, const StateLayer& last,
+                      std::vector<double>* out) {
   out->assign(last.size(), 1.0);
-  if (soft.empty()) return;
-  const LikelihoodTable likelihood(d, sensor, soft);
+  if (!likelihood) return;
   State s = last.shape();
   for (int i = 0; i < last.size(); ++i) {
     last.load(i, &s);
-    (*out)[i] = likelihood(s);
+    (*out)[i] = (*likelihood)(s);
   }
 }
 
@@ -237,11 +238,12 @@ Diagnosis diagnose(const Domain& d, const FailureModel& m, const Belief& b, cons
 
 namespace {
 
-// diagnoseLumping with the percepts split, dropping states by `bound` if
-// set; *weakest: the weight of the (k+1)-th best leaf kept (0 if fewer).
+// diagnoseLumping with the percepts split and the soft ones' likelihood
+// table (null when there are none), dropping states by `bound` if set;
+// *weakest: the weight of the (k+1)-th best leaf kept (0 if fewer).
 Diagnosis diagnoseSplit(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
-                        const Percepts& percepts, const SensorModel& sensor,
-                        const SplitPercepts& split, Preference preference, int k_alternatives,
+                        const Percepts& percepts, const SplitPercepts& split,
+                        const LikelihoodTable* soft, Preference preference, int k_alternatives,
                         int lump_from, SoftBound* bound, double* weakest) {
   Diagnosis out;
   out.perceived = stateFromPercepts(d, percepts);
@@ -254,7 +256,7 @@ Diagnosis diagnoseSplit(const Domain& d, const FailureModel& m, const Belief& b,
   forwardPass(d, m, b, plan, matcher, dead, lump_from, bound, tables->forward);
   if (f.last.size() == 0) return out;  // unexplained
   std::vector<double>& likelihood = tables->likelihood;
-  finalLikelihoods(d, sensor, split.soft, f.last, &likelihood);
+  finalLikelihoods(soft, f.last, &likelihood);
   for (size_t i = 0; i < f.mass.size(); ++i) out.evidence += f.mass[i] * likelihood[i];
   if (!(out.evidence > 0)) {
     out.evidence = 0;
@@ -281,7 +283,7 @@ Diagnosis diagnoseSplit(const Domain& d, const FailureModel& m, const Belief& b,
     tr.end();
     for (size_t t = 0; t < plan.size(); ++t)
       tr.step(f.moves[t], f.probs, slot_of[t + 1], useful[t + 1]);
-    if (!split.soft.empty()) tr.weigh(likelihood);
+    if (soft) tr.weigh(likelihood);
   }
 
   auto explanation = [&](const Track& tr, int r) {
@@ -321,18 +323,20 @@ Diagnosis diagnoseLumping(const Domain& d, const FailureModel& m, const Belief& 
                           const Percepts& percepts, Preference preference, int k_alternatives,
                           int lump_from, const SensorModel& sensor, bool drop_states) {
   const SplitPercepts split = splitPercepts(sensor, percepts);
+  std::optional<LikelihoodTable> table;
+  if (!split.soft.empty()) table.emplace(d, sensor, split.soft);
+  const LikelihoodTable* soft = table ? &*table : nullptr;
   double weakest = 0;
   // Dropping states needs the preference to rank by weight alone.
-  if (drop_states && !split.soft.empty() && preference == Preference::kMap && !b.worlds.empty()) {
-    const LikelihoodTable table(d, sensor, split.soft);
-    SoftBound bound(d, plan, table);
-    Diagnosis g = diagnoseSplit(d, m, b, plan, percepts, sensor, split, preference, k_alternatives,
+  if (drop_states && soft && preference == Preference::kMap && !b.worlds.empty()) {
+    SoftBound bound(d, plan, *soft);
+    Diagnosis g = diagnoseSplit(d, m, b, plan, percepts, split, soft, preference, k_alternatives,
                                 lump_from, &bound, &weakest);
     g.dropped = bound.dropped();
     if (bound.certifies(weakest, g.evidence)) return g;
   }
-  return diagnoseSplit(d, m, b, plan, percepts, sensor, split, preference, k_alternatives,
-                       lump_from, nullptr, &weakest);
+  return diagnoseSplit(d, m, b, plan, percepts, split, soft, preference, k_alternatives, lump_from,
+                       nullptr, &weakest);
 }
 
 }  // namespace pegaso
