@@ -4,26 +4,11 @@
 
 #include <string>
 #include <string_view>
-#include <vector>
 
+#include "reasoning/action_types.h"
 #include "reasoning/state.h"
 
 namespace pegaso {
-
-enum class ActionType { kGoTo, kGrasp, kMoveTo };
-
-struct Action {
-  ActionType type = ActionType::kGoTo;
-  PlaceId x = 0;   // goTo: the place; grasp, moveTo: the payload
-  PlaceId y = -1;  // moveTo: the destination; else -1
-  static Action goTo(PlaceId y) { return {ActionType::kGoTo, y, -1}; }
-  static Action grasp(PlaceId x) { return {ActionType::kGrasp, x, -1}; }
-  static Action moveTo(PlaceId x, PlaceId y) { return {ActionType::kMoveTo, x, y}; }
-  bool operator==(const Action&) const = default;
-  auto operator<=>(const Action&) const = default;
-};
-
-using Plan = std::vector<Action>;
 
 const char* actionTypeName(ActionType t);
 std::string toString(const Domain& d, const Action& a);  // "moveTo(p1,l3)"

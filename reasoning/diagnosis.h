@@ -11,20 +11,10 @@
 #include "reasoning/belief.h"
 #include "reasoning/failure_model.h"
 #include "reasoning/percept.h"
+#include "reasoning/preference.h"
 #include "reasoning/sensor_model.h"
 
 namespace pegaso {
-
-// `map`: highest P, then fewer exogenous, then fewer failed actions.
-// `paper`: fewest exogenous, then fewest failed actions, then highest P.
-// Probabilities within a relative 1e-9 count as equal; remaining ties go to
-// the earlier world of the belief, then to the first differing step in the
-// tie order of compareTieOrder (event.h).
-enum class Preference { kMap, kPaper };
-
-// "map" or "paper"; throws InputError otherwise.
-Preference parsePreference(const std::string& name);
-const char* preferenceName(Preference p);
 
 // A consistent leaf: an initial world and an event of the plan from it.
 struct Explanation {

@@ -1,7 +1,7 @@
 #include "reasoning/event.h"
 
-#include "reasoning/effects.h"
 #include "reasoning/error.h"
+#include "reasoning/internal/effects.h"
 #include "reasoning/term.h"
 
 namespace pegaso {

@@ -1,5 +1,5 @@
 // Events of the stochastic action theory (docs/theory.md, "Stochastic actions and
-// the event tree"): steps <v,a> and exogenous actions (effects.h), events,
+// the event tree"): steps <v,a> and exogenous actions (action_types.h), events,
 // trans and sit, in the paper's notation "<1,goTo(p1)>", "<0,grasp(p1)>",
 // "fall(p1)", "shift(p2,l3)", "slip".
 #pragma once
@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "reasoning/action.h"
-#include "reasoning/effects.h"
 
 namespace pegaso {
 

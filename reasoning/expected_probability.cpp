@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
+#include <vector>
 
-#include "reasoning/scratch.h"
-#include "reasoning/state_layer.h"
+#include "reasoning/internal/scratch.h"
+#include "reasoning/internal/state_layer.h"
 
 namespace pegaso {
 
@@ -26,6 +28,134 @@ struct ForwardTables {
   }
 };
 
+// put_down[t][x]: some moveTo(x, y) among plan[t..].
+std::vector<std::vector<char>> putDowns(const Domain& d, const Plan& plan) {
+  const size_t n = plan.size();
+  std::vector<std::vector<char>> put_down(n + 1, std::vector<char>(d.numPayloads(), 0));
+  for (size_t t = n; t-- > 0;) {
+    put_down[t] = put_down[t + 1];
+    if (plan[t].type == ActionType::kMoveTo && d.isPayload(plan[t].x)) put_down[t][plan[t].x] = 1;
+  }
+  return put_down;
+}
+
+// The forward pass of forward() below over a belief with at least one world.
+template <class V, class F>
+class ForwardPass {
+ public:
+  ForwardPass(const Domain& d, const FailureModel& m, const Plan& plan, V& viable, F& onLeaf,
+              size_t budget_bytes)
+      : d_(d),
+        m_(m),
+        plan_(plan),
+        viable_(viable),
+        onLeaf_(onLeaf),
+        budget_bytes_(budget_bytes),
+        put_down_(putDowns(d, plan)) {}
+
+  bool run(const Belief& b) {
+    seed(b);
+    if (plan_.empty()) {
+      reportLayer();
+      return true;
+    }
+    leaf_ = tables_->layer.shape();
+    // The tables grow only when a new state is interned: checked then.
+    over_ = tables_->capacityBytes() > budget_bytes_;
+    for (size_t t = 0; t + 1 < plan_.size() && !over_; ++t) expand(t);
+    if (over_) return false;
+    reportLastStep();
+    return true;
+  }
+
+ private:
+  // Whether s at `depth` holds a payload that no later moveTo puts down.
+  template <class S>
+  bool stuck(const S& s, size_t depth) const {
+    return depth < plan_.size() && s.holding() != State::kNone && !put_down_[depth][s.holding()];
+  }
+
+  // The belief's worlds as the layer of depth 0.
+  void seed(const Belief& b) {
+    StateLayer& layer = tables_->layer;
+    std::vector<Mass>& mass = tables_->mass;
+    layer.reset(b.worlds[0].first, static_cast<int>(b.worlds.size()));
+    mass.clear();
+    for (auto& [s, p] : b.worlds) {
+      if (!(p > 0) || !viable_(s, 0)) continue;
+      if (stuck(s, 0)) {
+        onLeaf_(Mass{p, 1, p}, s);
+        continue;
+      }
+      const int node = layer.intern(s);
+      if (node == static_cast<int>(mass.size())) mass.emplace_back();
+      mass[node].p += p;
+      mass[node].count += 1;
+      mass[node].best = std::max(mass[node].best, p);
+    }
+  }
+
+  // Every state of the layer as a leaf (an empty plan).
+  void reportLayer() {
+    const StateLayer& layer = tables_->layer;
+    State s = layer.shape();
+    for (int i = 0; i < layer.size(); ++i) {
+      layer.load(i, &s);
+      onLeaf_(tables_->mass[i], s);
+    }
+  }
+
+  // The layer of depth t + 1 from that of depth t by plan[t], reporting the
+  // stuck successors as leaves.
+  void expand(size_t t) {
+    std::vector<Mass>&mass = tables_->mass, &next_mass = tables_->next_mass;
+    next_mass.clear();
+    auto keep = [&](const PackedState& s, int from, const Outcome& o) {
+      if (over_ || !viable_(s, t + 1)) return false;
+      if (!stuck(s, t + 1)) return true;
+      const Mass& f = mass[from];
+      leaf_.unpack(s.bytes);
+      onLeaf_(Mass{f.p * o.p, f.count, f.best * o.p}, leaf_);
+      return false;
+    };
+    expandLayer(d_, m_, tables_->layer, plan_[t], &tables_->next, keep,
+                [&](int from, int, const Outcome& o, int to) {
+                  if (to == static_cast<int>(next_mass.size())) {
+                    next_mass.emplace_back();
+                    over_ = tables_->capacityBytes() > budget_bytes_;
+                  }
+                  const Mass& f = mass[from];
+                  Mass& x = next_mass[to];
+                  x.p += f.p * o.p;
+                  x.count += f.count;
+                  x.best = std::max(x.best, f.best * o.p);
+                });
+    std::swap(tables_->layer, tables_->next);
+    std::swap(mass, next_mass);
+  }
+
+  // The branches of the last action, as leaves without merging.
+  void reportLastStep() {
+    const std::vector<Mass>& mass = tables_->mass;
+    forEachBranch(d_, m_, tables_->layer, plan_.back(),
+                  [&](int from, int, const Outcome& o, const State& s) {
+                    const Mass& f = mass[from];
+                    onLeaf_(Mass{f.p * o.p, f.count, f.best * o.p}, s);
+                  });
+  }
+
+  const Domain& d_;
+  const FailureModel& m_;
+  const Plan& plan_;
+  V& viable_;
+  F& onLeaf_;
+  const size_t budget_bytes_;
+  const std::vector<std::vector<char>> put_down_;
+  Scratch<ForwardTables> tables_;
+  State leaf_;         // a stuck successor, unpacked
+  bool over_ = false;  // whether the tables hold more than budget_bytes_
+};
+
 // The forward pass over the event tree, merged over the distinct states of
 // each depth. Its leaves go to onLeaf(mass, state): the probability of the
 // histories that reach the state, their number and the largest of them. A
@@ -42,74 +172,7 @@ template <class V, class F>
 bool forward(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan, V&& viable,
              F&& onLeaf, size_t budget_bytes = std::numeric_limits<size_t>::max()) {
   if (b.worlds.empty()) return true;
-  const size_t n = plan.size();
-  // put_down[t][x]: some moveTo(x, y) among plan[t..].
-  std::vector<std::vector<char>> put_down(n + 1, std::vector<char>(d.numPayloads(), 0));
-  for (size_t t = n; t-- > 0;) {
-    put_down[t] = put_down[t + 1];
-    if (plan[t].type == ActionType::kMoveTo && d.isPayload(plan[t].x)) put_down[t][plan[t].x] = 1;
-  }
-  auto stuck = [&](const auto& s, size_t depth) {
-    return depth < n && s.holding() != State::kNone && !put_down[depth][s.holding()];
-  };
-  Scratch<ForwardTables> tables;
-  StateLayer &layer = tables->layer, &next = tables->next;
-  std::vector<Mass>&mass = tables->mass, &next_mass = tables->next_mass;
-  layer.reset(b.worlds[0].first, static_cast<int>(b.worlds.size()));
-  mass.clear();
-  for (auto& [s, p] : b.worlds) {
-    if (!(p > 0) || !viable(s, 0)) continue;
-    if (stuck(s, 0)) {
-      onLeaf(Mass{p, 1, p}, s);
-      continue;
-    }
-    const int node = layer.intern(s);
-    if (node == static_cast<int>(mass.size())) mass.emplace_back();
-    mass[node].p += p;
-    mass[node].count += 1;
-    mass[node].best = std::max(mass[node].best, p);
-  }
-  if (n == 0) {
-    State s = layer.shape();
-    for (int i = 0; i < layer.size(); ++i) {
-      layer.load(i, &s);
-      onLeaf(mass[i], s);
-    }
-    return true;
-  }
-  State leaf = layer.shape();
-  // The tables grow only when a new state is interned: checked then.
-  bool over = tables->capacityBytes() > budget_bytes;
-  for (size_t t = 0; t + 1 < n && !over; ++t) {
-    next_mass.clear();
-    auto keep = [&](const PackedState& s, int from, const Outcome& o) {
-      if (over || !viable(s, t + 1)) return false;
-      if (!stuck(s, t + 1)) return true;
-      const Mass& f = mass[from];
-      leaf.unpack(s.bytes);
-      onLeaf(Mass{f.p * o.p, f.count, f.best * o.p}, leaf);
-      return false;
-    };
-    expandLayer(d, m, layer, plan[t], &next, keep, [&](int from, int, const Outcome& o, int to) {
-      if (to == static_cast<int>(next_mass.size())) {
-        next_mass.emplace_back();
-        over = tables->capacityBytes() > budget_bytes;
-      }
-      const Mass& f = mass[from];
-      Mass& x = next_mass[to];
-      x.p += f.p * o.p;
-      x.count += f.count;
-      x.best = std::max(x.best, f.best * o.p);
-    });
-    std::swap(layer, next);
-    std::swap(mass, next_mass);
-  }
-  if (over) return false;
-  forEachBranch(d, m, layer, plan.back(), [&](int from, int, const Outcome& o, const State& s) {
-    const Mass& f = mass[from];
-    onLeaf(Mass{f.p * o.p, f.count, f.best * o.p}, s);
-  });
-  return true;
+  return ForwardPass(d, m, plan, viable, onLeaf, budget_bytes).run(b);
 }
 
 // Every state is carried on.

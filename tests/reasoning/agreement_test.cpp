@@ -7,7 +7,7 @@
 
 #include "reasoning/diagnosis.h"
 #include "reasoning/expected_probability.h"
-#include "reasoning/lumping.h"
+#include "reasoning/internal/lumping.h"
 #include "tests/reasoning/leaf_oracle.h"
 #include "tests/reasoning/random_cases.h"
 

@@ -1,6 +1,6 @@
 // The canonical form of lumping: states that differ by a permutation of
 // their dead payloads get the same bytes, other states keep theirs apart.
-#include "reasoning/lumping.h"
+#include "reasoning/internal/lumping.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The tables the passes keep between calls (scratch.h): a pass after a
 // larger one, of another domain, gives what it gives alone; a pass run from
 // inside another's goal gets tables of its own.
-#include "reasoning/scratch.h"
+#include "reasoning/internal/scratch.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
-// Dropping negligible states under soft percepts (reasoning/soft_bound.h)
+// Dropping negligible states under soft percepts (reasoning/internal/soft_bound.h)
 // against the full pass, on event trees too large to enumerate: the same
 // explanation, alternatives and state, the posteriors within 1e-12.
-#include "reasoning/soft_bound.h"
+#include "reasoning/internal/soft_bound.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // One layer of the event tree: interning distinct states, the packed view
 // the effects run on, the filter of settled payloads, and the expansion of
 // a layer by one action.
-#include "reasoning/state_layer.h"
+#include "reasoning/internal/state_layer.h"
 
 #include <gtest/gtest.h>
 

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "reasoning/action.h"
+#include "reasoning/internal/state_layer.h"
 #include "reasoning/sensor_model.h"
-#include "reasoning/state_layer.h"
 
 namespace pegaso {
 

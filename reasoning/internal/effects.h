@@ -1,29 +1,14 @@
-// Nature's actions, and the successor-state effects of control and
-// exogenous actions (docs/theory.md), written once for any state-like type S
-// with support(x), holding(), ee() and setOn, setHolding, setEE: the State
-// itself, or a packed view of it in the tables of the dynamic programs.
+// The successor-state effects of control and exogenous actions
+// (docs/theory.md), written once for any state-like type S with support(x),
+// holding(), ee() and setOn, setHolding, setEE: the State itself, or a
+// packed view of it in the tables of the dynamic programs.
 #pragma once
 
-#include <cstdint>
-
-#include "reasoning/action.h"
+#include "reasoning/action_types.h"
+#include "reasoning/domain.h"
+#include "reasoning/state.h"
 
 namespace pegaso {
-
-// Nature's actions, in the tie order of docs/theory.md (kNone: no exogenous
-// action; it never appears in an event, only in an Outcome).
-enum class ExogenousType : int8_t { kNone, kSlip, kFall, kShift };
-
-struct Exogenous {
-  ExogenousType type = ExogenousType::kNone;
-  PlaceId x = -1;  // fall, shift: the payload
-  PlaceId y = -1;  // shift: the landmark
-  static Exogenous none() { return {}; }
-  static Exogenous slip() { return {ExogenousType::kSlip, -1, -1}; }
-  static Exogenous fall(PlaceId x) { return {ExogenousType::kFall, x, -1}; }
-  static Exogenous shift(PlaceId x, PlaceId l) { return {ExogenousType::kShift, x, l}; }
-  bool operator==(const Exogenous&) const = default;
-};
 
 // The ideal effect of a control action (the action must be possible).
 template <class S>

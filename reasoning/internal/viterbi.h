@@ -1,7 +1,7 @@
 // The Viterbi table of diagnosis (docs/theory.md, "Perception and
 // diagnosis"): the branches of the forward pass in compact form, and the
 // best prefixes per distinct state of each depth under a preference.
-// Internal to reasoning/diagnosis.cpp.
+// Internal to diagnosis (reasoning/diagnosis.cpp and forward_pass.h).
 #pragma once
 
 #include <algorithm>
@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "reasoning/diagnosis.h"
+#include "reasoning/preference.h"
 
 namespace pegaso::viterbi {
 

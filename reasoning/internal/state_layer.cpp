@@ -1,4 +1,4 @@
-#include "reasoning/state_layer.h"
+#include "reasoning/internal/state_layer.h"
 
 #include <algorithm>
 

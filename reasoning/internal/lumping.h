@@ -19,8 +19,8 @@
 
 #include "reasoning/action.h"
 #include "reasoning/belief.h"
+#include "reasoning/internal/state_layer.h"
 #include "reasoning/percept.h"
-#include "reasoning/state_layer.h"
 
 namespace pegaso {
 

@@ -1,4 +1,4 @@
-#include "reasoning/soft_bound.h"
+#include "reasoning/internal/soft_bound.h"
 
 #include <algorithm>
 

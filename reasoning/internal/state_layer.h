@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "reasoning/belief.h"
-#include "reasoning/effects.h"
 #include "reasoning/failure_model.h"
+#include "reasoning/internal/effects.h"
 #include "reasoning/percept.h"
 
 namespace pegaso {

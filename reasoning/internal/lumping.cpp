@@ -1,4 +1,4 @@
-#include "reasoning/lumping.h"
+#include "reasoning/internal/lumping.h"
 
 #include <algorithm>
 #include <utility>
