@@ -38,6 +38,79 @@ double verticalExtent(int type, const mjtNum* s, const mjtNum* r) {
 constexpr int kNoSupport = -1;
 constexpr int kPalletSupport = -2;
 
+// Direct supports from contacts, by payload: a payload index, kPalletSupport
+// or kNoSupport. The pallet beats a payload (a payload that touches the
+// pallet has fallen off whatever it leaned on).
+std::vector<int> contactSupports(const mjData* data, const ModelIndex& ix,
+                                 const std::vector<PayloadExtent>& ext, int held) {
+  std::vector<int> support(ext.size(), kNoSupport);
+  for (int c = 0; c < data->ncon; ++c) {
+    const mjContact& con = data->contact[c];
+    if (std::abs(con.frame[2]) < 0.5) continue;  // a side contact holds nothing up
+    for (int side = 0; side < 2; ++side) {
+      int g = side ? con.geom2 : con.geom1, other = side ? con.geom1 : con.geom2;
+      int x = ix.geom_payload[g];
+      if (x < 0 || x == held) continue;
+      int y = ix.geom_payload[other];
+      if (other == ix.pallet_geom) {
+        support[x] = kPalletSupport;
+      } else if (y >= 0 && y != held && ext[y].centre[2] < ext[x].centre[2] &&
+                 support[x] != kPalletSupport) {
+        // Of several payloads below, the one nearest under x's centre.
+        if (support[x] == kNoSupport ||
+            horizontal(ext[y].centre, ext[x].centre[0], ext[x].centre[1]) <
+                horizontal(ext[support[x]].centre, ext[x].centre[0], ext[x].centre[1]))
+          support[x] = y;
+      }
+    }
+  }
+  return support;
+}
+
+// Supports as places, by payload; one payload per support, the nearest its
+// centre, the others on ground.
+std::vector<PlaceId> supportPlaces(const Domain& d, const ModelIndex& ix,
+                                   const std::vector<PayloadExtent>& ext,
+                                   const std::vector<int>& support, int held) {
+  const int n = static_cast<int>(ext.size());
+  std::vector<PlaceId> on(n, d.ground());
+  std::vector<double> offset(n, 0);
+  for (int x = 0; x < n; ++x) {
+    if (x == held) continue;
+    if (support[x] >= 0) {
+      on[x] = support[x];
+      offset[x] = horizontal(ext[support[x]].centre, ext[x].centre[0], ext[x].centre[1]);
+    } else if (support[x] == kPalletSupport) {
+      for (int j = 0; j < d.numLandmarks(); ++j) {
+        const Region& l = ix.places.landmarks[j];
+        if (l.contains(ext[x].centre[0], ext[x].centre[1])) {
+          on[x] = d.landmark(j);
+          offset[x] = horizontal(ext[x].centre, l.x, l.y);
+        }
+      }
+    }
+  }
+  for (int x = 0; x < n; ++x)
+    for (int y = 0; y < n; ++y)
+      if (x != y && on[x] == on[y] && on[x] != d.ground() &&
+          (offset[y] < offset[x] || (offset[y] == offset[x] && y < x)))
+        on[x] = d.ground();
+  return on;
+}
+
+// A payload on something that is held or on ground is off every tower.
+void dropUnsupported(const Domain& d, int held, std::vector<PlaceId>& on) {
+  const int n = static_cast<int>(on.size());
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int x = 0; x < n; ++x)
+      if (x != held && d.isPayload(on[x]) && (on[x] == held || on[on[x]] == d.ground())) {
+        on[x] = d.ground();
+        changed = true;
+      }
+  }
+}
+
 }  // namespace
 
 PlaceId eeAt(const Domain& d, const Places& places, const std::vector<PayloadExtent>& payloads,
@@ -127,61 +200,8 @@ State readState(const mjModel* m, const mjData* data, const ModelIndex& ix, cons
   std::vector<PayloadExtent> ext(n);
   for (int x = 0; x < n; ++x) ext[x] = payloadExtent(m, data, ix, x);
 
-  // Direct supports from contacts: the pallet beats a payload (a payload
-  // that touches the pallet has fallen off whatever it leaned on).
-  std::vector<int> support(n, kNoSupport);
-  for (int c = 0; c < data->ncon; ++c) {
-    const mjContact& con = data->contact[c];
-    if (std::abs(con.frame[2]) < 0.5) continue;  // a side contact holds nothing up
-    for (int side = 0; side < 2; ++side) {
-      int g = side ? con.geom2 : con.geom1, other = side ? con.geom1 : con.geom2;
-      int x = ix.geom_payload[g];
-      if (x < 0 || x == held) continue;
-      int y = ix.geom_payload[other];
-      if (other == ix.pallet_geom) {
-        support[x] = kPalletSupport;
-      } else if (y >= 0 && y != held && ext[y].centre[2] < ext[x].centre[2] &&
-                 support[x] != kPalletSupport) {
-        // Of several payloads below, the one nearest under x's centre.
-        if (support[x] == kNoSupport ||
-            horizontal(ext[y].centre, ext[x].centre[0], ext[x].centre[1]) <
-                horizontal(ext[support[x]].centre, ext[x].centre[0], ext[x].centre[1]))
-          support[x] = y;
-      }
-    }
-  }
-  // Supports as places; one payload per support, the nearest its centre.
-  std::vector<PlaceId> on(n, d.ground());
-  std::vector<double> offset(n, 0);
-  for (int x = 0; x < n; ++x) {
-    if (x == held) continue;
-    if (support[x] >= 0) {
-      on[x] = support[x];
-      offset[x] = horizontal(ext[support[x]].centre, ext[x].centre[0], ext[x].centre[1]);
-    } else if (support[x] == kPalletSupport) {
-      for (int j = 0; j < d.numLandmarks(); ++j) {
-        const Region& l = ix.places.landmarks[j];
-        if (l.contains(ext[x].centre[0], ext[x].centre[1])) {
-          on[x] = d.landmark(j);
-          offset[x] = horizontal(ext[x].centre, l.x, l.y);
-        }
-      }
-    }
-  }
-  for (int x = 0; x < n; ++x)
-    for (int y = 0; y < n; ++y)
-      if (x != y && on[x] == on[y] && on[x] != d.ground() &&
-          (offset[y] < offset[x] || (offset[y] == offset[x] && y < x)))
-        on[x] = d.ground();
-  // A payload on something that is held or on ground is off every tower.
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (int x = 0; x < n; ++x)
-      if (x != held && d.isPayload(on[x]) && (on[x] == held || on[on[x]] == d.ground())) {
-        on[x] = d.ground();
-        changed = true;
-      }
-  }
+  std::vector<PlaceId> on = supportPlaces(d, ix, ext, contactSupports(data, ix, ext, held), held);
+  dropUnsupported(d, held, on);
   for (int x = 0; x < n; ++x) s.setOn(x, x == held ? State::kHeld : on[x]);
   if (held != State::kNone) s.setHolding(held);
   Vec3 ee;

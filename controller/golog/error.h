@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "controller/golog/lexer.h"
+#include "controller/golog/pos.h"
 
 namespace pegaso::golog {
 

@@ -5,13 +5,9 @@
 #include <string_view>
 #include <vector>
 
-namespace pegaso::golog {
+#include "controller/golog/pos.h"
 
-// A position in a source text, 1-based.
-struct Pos {
-  int line = 1;
-  int column = 1;
-};
+namespace pegaso::golog {
 
 enum class Tok {
   kName,      // identifier or keyword

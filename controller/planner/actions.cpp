@@ -25,6 +25,16 @@ std::optional<ActionPath> none(NoPath* why, NoPath reason) {
   return std::nullopt;
 }
 
+// qpos with the free joint at adr (a payload's) at centre, turned by R.
+std::vector<double> withPayloadAt(std::vector<double> qpos, int adr, const Eigen::Vector3d& centre,
+                                  const Eigen::Matrix3d& R) {
+  Eigen::Quaterniond quat(R);
+  std::copy_n(centre.data(), 3, qpos.begin() + adr);
+  qpos[adr + 3] = quat.w(), qpos[adr + 4] = quat.x(), qpos[adr + 5] = quat.y(),
+             qpos[adr + 6] = quat.z();
+  return qpos;
+}
+
 }  // namespace
 
 std::optional<ActionPath> Planner::check(const std::vector<MotionSpec>& motions,
@@ -133,6 +143,12 @@ Pose Planner::heldInSite(const PlanningScene& scene) const {
   return Pose{sR.transpose() * (o.p - sp), sR.transpose() * o.R};
 }
 
+Eigen::Vector2d Planner::overOf(PlaceId y, const PlanningScene& scene) const {
+  if (domain_.isPayload(y)) return payloadPose(y, scene).p.head<2>();
+  const LandmarkSpec& l = scenario_.landmarks[y - domain_.numPayloads()];
+  return {l.at[0], l.at[1]};
+}
+
 std::optional<ActionPath> Planner::moveToPath(int x, PlaceId y, const PlanningScene& scene,
                                               NoPath* why) {
   const Eigen::VectorXd q0 = armOf(scene.qpos);
@@ -142,13 +158,7 @@ std::optional<ActionPath> Planner::moveToPath(int x, PlaceId y, const PlanningSc
   const Eigen::Matrix3d tool_R = toolDownRotation(yaw);
   const Eigen::Matrix3d payload_R = tool_R * in_site.R;
   const double extent = extentOf(x, payload_R);
-  Eigen::Vector2d over;
-  if (domain_.isPayload(y)) {
-    over = payloadPose(y, scene).p.head<2>();
-  } else {
-    const LandmarkSpec& l = scenario_.landmarks[y - domain_.numPayloads()];
-    over = {l.at[0], l.at[1]};
-  }
+  const Eigen::Vector2d over = overOf(y, scene);
   const double base = topOf(y, scene);
   const Eigen::Vector3d centre(over.x(), over.y(), base + o_.places.place_gap + extent);
   const Eigen::Vector3d tip = centre - tool_R * in_site.p;
@@ -156,12 +166,7 @@ std::optional<ActionPath> Planner::moveToPath(int x, PlaceId y, const PlanningSc
   const double clear = highestTop(scene, x) + o_.places.clearance + drop;
   int iterations = 0;
   // The world once x is released there, for the retreat.
-  std::vector<double> placed = scene.qpos;
-  const int adr = payload_qpos_[x];
-  Eigen::Quaterniond quat(payload_R);
-  std::copy_n(centre.data(), 3, placed.begin() + adr);
-  placed[adr + 3] = quat.w(), placed[adr + 4] = quat.x(), placed[adr + 5] = quat.y(),
-               placed[adr + 6] = quat.z();
+  const std::vector<double> placed = withPayloadAt(scene.qpos, payload_qpos_[x], centre, payload_R);
   const int b = payload_body_[x];
   // y is near the held payload by design as it comes down, and under it as the arm leaves.
   const int onto = domain_.isPayload(y) ? payload_body_[y] : -1;

@@ -142,6 +142,8 @@ class Planner {
   // The body pose of payload x in the scene, and its top.
   Pose payloadPose(int x, const PlanningScene& scene) const;
   double topOf(PlaceId y, const PlanningScene& scene) const;
+  // Where a payload put on y is centred, in the horizontal plane.
+  Eigen::Vector2d overOf(PlaceId y, const PlanningScene& scene) const;
   double highestTop(const PlanningScene& scene, int except) const;
   // How far payload x reaches above (and below) its centre when turned by R.
   double extentOf(int x, const Eigen::Matrix3d& R) const;

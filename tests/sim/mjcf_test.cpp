@@ -4,6 +4,7 @@
 
 #include <climits>
 #include <cmath>
+#include <string>
 
 #include "sim/mujoco_handles.h"
 #include "sim/world.h"
@@ -111,7 +112,18 @@ TEST_F(Model, TwoFixedCamerasAndNoMultisampling) {
 TEST(Mjcf, NamesFromTheScenarioAreEscaped) {
   ScenarioFile s = testing::singleScenario();
   s.name = "a \"quoted\" <name> & more";
-  EXPECT_NO_THROW(loadModel(mjcfFiles(s, {}, {}, 1), kWorldFile));
+  const std::string payload = "p<\"&'>1";
+  s.payloads[0].name = payload;
+  s.initial_towers = {{"l1", {payload}}};
+  const ModelPtr m = loadModel(mjcfFiles(s, {}, {}, 1), kWorldFile);
+  // The model's name is the first of its names.
+  EXPECT_EQ(std::string(m->names), s.name);
+  const std::string body = payloadName(payload);
+  const int b = mj_name2id(m.get(), mjOBJ_BODY, body.c_str());
+  ASSERT_GE(b, 0) << body;
+  EXPECT_EQ(std::string(mj_id2name(m.get(), mjOBJ_BODY, b)), body);
+  EXPECT_GE(mj_name2id(m.get(), mjOBJ_GEOM, body.c_str()), 0);
+  EXPECT_GE(mj_name2id(m.get(), mjOBJ_EQUALITY, graspName(payload).c_str()), 0);
 }
 
 TEST(MujocoHooks, EngineErrorsThrowInsteadOfWaitingForEnter) {
