@@ -2,16 +2,18 @@
 
 #include <chrono>
 
+#include "reasoning/clock.h"
+
 namespace pegaso::controller {
 
 ModelWorld::ModelWorld(const Domain& d, FailureModel injected, const State& initial, uint64_t seed)
     : domain_(d), injector_(d, std::move(injected), seed), state_(initial) {}
 
 void ModelWorld::execute(const Action& a) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   const Outcome o = injector_.inject(state_, a);
   applyOutcome(domain_, state_, a, o);
-  seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  seconds_ += secondsSince(t0);
 }
 
 Observation ModelWorld::observe() { return {perceptsOf(domain_, state_), state_}; }

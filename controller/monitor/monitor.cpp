@@ -1,17 +1,17 @@
 #include "controller/monitor/monitor.h"
 
-#include <chrono>
+#include <cstddef>
 #include <memory>
 #include <utility>
 
+#include "controller/golog/task_choice_memo.h"
+#include "reasoning/belief.h"
+#include "reasoning/clock.h"
 #include "reasoning/expected_probability.h"
+#include "reasoning/memo.h"
 
 namespace pegaso::controller {
 namespace {
-
-double secondsSince(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
 
 // The chosen instance's rivals: the unsafe ones (refused) and the safe ones
 // it outranked (beaten), each best first.
@@ -77,15 +77,6 @@ bool lookedAgain(const TaskRecord& r) {
   return false;
 }
 
-StageSeconds& StageSeconds::operator+=(const StageSeconds& o) {
-  physics += o.physics;
-  planning += o.planning;
-  render += o.render;
-  vision += o.vision;
-  reasoning += o.reasoning;
-  return *this;
-}
-
 MonitorSettings MonitorSettings::fromSpec(const ControllerSpec& c, const ModelSpec& model) {
   MonitorSettings s;
   s.choice = TaskChoiceSettings::fromSpec(c);
@@ -97,8 +88,52 @@ MonitorSettings MonitorSettings::fromSpec(const ControllerSpec& c, const ModelSp
   return s;
 }
 
+class Monitor::Impl {
+ public:
+  Impl(const Domain& d, const golog::Library& lib, const golog::Goal& goal,
+       const FailureModel& model, MonitorSettings settings);
+
+  RunResult run(World& world, const State& initial,
+                const std::function<void(const TaskRecord&)>& after_task) const;
+
+ private:
+  // Executes r's trace from the believed state and looks (r.executed,
+  // observation, looks, diagnosis).
+  void actAndLook(World& world, const State& believed, TaskRecord& r) const;
+  // Looks after `since` from `from` and diagnoses, looking again while the
+  // settings ask for it (r.observation, looks, reasoning_seconds).
+  Diagnosis lookAndDiagnose(World& world, const State& from, Plan since, TaskRecord& r) const;
+  // Whether to look again after `looks` looks at one point gave g.
+  bool lookAgain(const Diagnosis& g, int looks) const;
+  // The diagnosis of k's percepts after its plan from its state, remembered.
+  Diagnosis diagnoseFrom(const PlanKey& k) const;
+  // The belief after r, and where it came from.
+  State believe(TaskRecord& r) const;
+
+  const Domain& domain_;
+  const golog::Library& lib_;
+  const golog::Goal& goal_;
+  const FailureModel& model_;
+  MonitorSettings settings_;
+  // What the monitor remembers, each for this many keys at most.
+  static constexpr size_t kRemembered = 4096;
+  mutable TaskChoiceMemo choices_;
+  mutable Memo<PlanKey, Diagnosis, PlanKeyHash> diagnoses_;
+};
+
 Monitor::Monitor(const Domain& d, const golog::Library& lib, const golog::Goal& goal,
                  const FailureModel& model, MonitorSettings settings)
+    : impl_(std::make_unique<Impl>(d, lib, goal, model, std::move(settings))) {}
+
+Monitor::~Monitor() = default;
+
+RunResult Monitor::run(World& world, const State& initial,
+                       const std::function<void(const TaskRecord&)>& after_task) const {
+  return impl_->run(world, initial, after_task);
+}
+
+Monitor::Impl::Impl(const Domain& d, const golog::Library& lib, const golog::Goal& goal,
+                    const FailureModel& model, MonitorSettings settings)
     : domain_(d),
       lib_(lib),
       goal_(goal),
@@ -115,7 +150,7 @@ bool ideal(const Diagnosis& g) {
   return true;
 }
 
-void Monitor::actAndLook(World& world, const State& believed, TaskRecord& r) const {
+void Monitor::Impl::actAndLook(World& world, const State& believed, TaskRecord& r) const {
   const Plan& trace = r.chosen.trace;
   // Each look explains the actions since the last one, from the state the
   // last one explained; the task's explanation is their chain.
@@ -143,14 +178,14 @@ void Monitor::actAndLook(World& world, const State& believed, TaskRecord& r) con
   }
 }
 
-Diagnosis Monitor::lookAndDiagnose(World& world, const State& from, Plan since,
-                                   TaskRecord& r) const {
+Diagnosis Monitor::Impl::lookAndDiagnose(World& world, const State& from, Plan since,
+                                         TaskRecord& r) const {
   PlanKey key{from, std::move(since), {}};
   for (int n = 1;; ++n) {
     r.observation = world.observe();
     const Percepts& seen = r.observation.percepts;
     key.percepts.insert(key.percepts.end(), seen.begin(), seen.end());
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = Clock::now();
     Diagnosis g = diagnoseFrom(key);
     r.reasoning_seconds += secondsSince(t0);
     // Looks that disagree past explaining: believe what the last one
@@ -165,19 +200,19 @@ Diagnosis Monitor::lookAndDiagnose(World& world, const State& from, Plan since,
 // An unexplained diagnosis is not looked at again: every leaf has
 // likelihood 0 under the looks so far, and a product with more looks'
 // likelihoods stays 0 (docs/design.md, "The second look").
-bool Monitor::lookAgain(const Diagnosis& g, int looks) const {
+bool Monitor::Impl::lookAgain(const Diagnosis& g, int looks) const {
   return g.consistent && looks < settings_.max_looks &&
          g.state_posterior < settings_.look_again_below;
 }
 
-Diagnosis Monitor::diagnoseFrom(const PlanKey& k) const {
+Diagnosis Monitor::Impl::diagnoseFrom(const PlanKey& k) const {
   return *diagnoses_.get(k, [&] {
     return diagnose(domain_, model_, Belief::known(k.from), k.plan, k.percepts, settings_.sensor,
                     settings_.preference, settings_.k_alternatives);
   });
 }
 
-State Monitor::believe(TaskRecord& r) const {
+State Monitor::Impl::believe(TaskRecord& r) const {
   if (r.diagnosis.consistent) {
     r.belief_source = BeliefSource::kExplained;
     return r.diagnosis.state;
@@ -193,8 +228,8 @@ State Monitor::believe(TaskRecord& r) const {
                             Plan(r.chosen.trace.begin(), r.chosen.trace.begin() + r.executed));
 }
 
-RunResult Monitor::run(World& world, const State& initial,
-                       const std::function<void(const TaskRecord&)>& after_task) const {
+RunResult Monitor::Impl::run(World& world, const State& initial,
+                             const std::function<void(const TaskRecord&)>& after_task) const {
   RunResult out;
   State believed = initial;
   for (;;) {
@@ -206,7 +241,7 @@ RunResult Monitor::run(World& world, const State& initial,
       out.stop = StopReason::kMaxTasks;
       break;
     }
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = Clock::now();
     const std::shared_ptr<const TaskChoice> choice = choices_.choose(believed);
     const TaskInstance* chosen = pick(domain_, *choice, believed);
     TaskRecord r;

@@ -8,21 +8,17 @@
 #pragma once
 
 #include <functional>
-#include <optional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "controller/golog/goal.h"
-#include "controller/golog/interpreter.h"
 #include "controller/golog/settings.h"
 #include "controller/golog/task_choice.h"
-#include "controller/golog/task_choice_memo.h"
 #include "controller/monitor/world.h"
-#include "reasoning/belief.h"
 #include "reasoning/diagnosis.h"
 #include "reasoning/domain.h"
 #include "reasoning/failure_model.h"
-#include "reasoning/memo.h"
 #include "reasoning/scenario.h"
 #include "reasoning/sensor_model.h"
 
@@ -108,6 +104,7 @@ class Monitor {
   // The library, goal and model are borrowed and must outlive the monitor.
   Monitor(const Domain& d, const golog::Library& lib, const golog::Goal& goal,
           const FailureModel& model, MonitorSettings settings);
+  ~Monitor();
 
   // Runs the loop from the believed initial state. `after_task`, if set, is
   // called after each task's diagnosis (the bench reads the world's truth
@@ -119,28 +116,10 @@ class Monitor {
                 const std::function<void(const TaskRecord&)>& after_task = {}) const;
 
  private:
-  // Executes r's trace from the believed state and looks (r.executed,
-  // observation, looks, diagnosis).
-  void actAndLook(World& world, const State& believed, TaskRecord& r) const;
-  // Looks after `since` from `from` and diagnoses, looking again while the
-  // settings ask for it (r.observation, looks, reasoning_seconds).
-  Diagnosis lookAndDiagnose(World& world, const State& from, Plan since, TaskRecord& r) const;
-  // Whether to look again after `looks` looks at one point gave g.
-  bool lookAgain(const Diagnosis& g, int looks) const;
-  // The diagnosis of k's percepts after its plan from its state, remembered.
-  Diagnosis diagnoseFrom(const PlanKey& k) const;
-  // The belief after r, and where it came from.
-  State believe(TaskRecord& r) const;
-
-  const Domain& domain_;
-  const golog::Library& lib_;
-  const golog::Goal& goal_;
-  const FailureModel& model_;
-  MonitorSettings settings_;
-  // What the monitor remembers, each for this many keys at most.
-  static constexpr size_t kRemembered = 4096;
-  mutable TaskChoiceMemo choices_;
-  mutable Memo<PlanKey, Diagnosis, PlanKeyHash> diagnoses_;
+  // The borrowed library, goal and model, the settings, what the monitor
+  // remembers, and the steps of the loop (monitor.cpp).
+  class Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace pegaso::controller

@@ -1,6 +1,6 @@
 // The world seam (docs/design.md): the one small interface through which the
 // monitor acts and looks. Execute a primitive action blindly; observe the
-// scene. The physics world (bench/physics_world.h), the model world
+// scene. The physics world (bench/physics/physics_world.h), the model world
 // (model_world.h) and the tests' scripted worlds implement it.
 #pragma once
 
@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "controller/monitor/truth.h"
 #include "reasoning/action.h"
-#include "reasoning/event.h"
 #include "reasoning/percept.h"
 #include "reasoning/state.h"
 
@@ -23,35 +23,11 @@ struct Observation {
   std::optional<State> state;
 };
 
-// Seconds a world spent, by stage. The monitor adds its own reasoning time.
-struct StageSeconds {
-  double physics = 0, planning = 0, render = 0, vision = 0, reasoning = 0;
-  double total() const { return physics + planning + render + vision + reasoning; }
-  StageSeconds& operator+=(const StageSeconds& o);
-};
-
-// A realisation mismatch: after `action` the world's state is not the one its
-// true history reaches, or payloads moved that no step names.
-struct Mismatch {
-  std::string action;                 // the action, as text
-  std::vector<std::string> payloads;  // the payloads involved (may be empty)
-  std::string message;                // one line: what disagreed
-};
-
 // The world can no longer be trusted (physics diverged, a motion found no
 // path where one must exist): the monitor stops with `sim_fault`.
 class WorldFault : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
-};
-
-// What really happened, kept by the world for scoring. The monitor never
-// reads it: the robot learns of the world only by observing.
-struct Truth {
-  Event history;                     // the true history so far (steps as sampled)
-  State state;                       // the true state now
-  std::vector<Mismatch> mismatches;  // every mismatch so far
-  StageSeconds seconds;              // the world's time so far
 };
 
 class World {
