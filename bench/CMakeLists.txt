@@ -1,13 +1,15 @@
+# bench/ in rooms, each a library of its own (bench/README.md); the arrows
+# between them point down the list.
+add_subdirectory(io)
 add_subdirectory(scenario)
+add_subdirectory(loop)
 add_subdirectory(mc)
+add_subdirectory(physics)
+add_subdirectory(report)
+add_subdirectory(cli)
 
-pegaso_library(bench scenario mc reasoning sim vision golog planner monitor
-               nlohmann_json::nlohmann_json CLI11::CLI11 spdlog::spdlog PkgConfig::SPNG Threads::Threads)
-pegaso_precompile(bench <CLI/CLI.hpp> <nlohmann/json.hpp> <fcl/fcl.h> <Eigen/Dense>
-                  <opencv2/core.hpp>)
-
-add_executable(pegaso main.cpp)
-target_link_libraries(pegaso PRIVATE bench)
+add_executable(pegaso cli/main.cpp)
+target_link_libraries(pegaso PRIVATE cli)
 
 if(PEGASO_BENCHMARKS)
   add_subdirectory(benchmarks)

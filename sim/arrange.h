@@ -1,7 +1,7 @@
 // Putting a world physically into a given valid state: payloads teleported
 // into their towers or onto free ground, the arm configured, a held payload
 // welded under the tool, then settled. The arm's configuration comes from
-// the caller (sim/ has no inverse kinematics; bench/arrange_scene.h computes
+// the caller (sim/ has no inverse kinematics; bench/physics/arrange_scene.h computes
 // it with the planner's).
 #pragma once
 

@@ -17,22 +17,30 @@ endfunction()
 set(PEGASO_TEST_PCH_sim <fcl/fcl.h> <Eigen/Dense> <nlohmann/json.hpp>)
 set(PEGASO_TEST_PCH_vision <opencv2/core.hpp>)
 set(PEGASO_TEST_PCH_planner <fcl/fcl.h> <Eigen/Dense>)
-set(PEGASO_TEST_PCH_bench <nlohmann/json.hpp>)
+set(PEGASO_TEST_PCH_physics <fcl/fcl.h> <Eigen/Dense> <nlohmann/json.hpp> <opencv2/core.hpp>)
+set(PEGASO_TEST_PCH_report <nlohmann/json.hpp>)
+set(PEGASO_TEST_PCH_cli <nlohmann/json.hpp>)
 set(PEGASO_TEST_PCH_mc <nlohmann/json.hpp>)
 pegaso_module_test(reasoning reasoning reasoning)
-pegaso_module_test(sim sim sim bench)
-pegaso_module_test(vision vision vision sim bench)
+pegaso_module_test(sim sim sim scenario)
+pegaso_module_test(vision vision vision)
 pegaso_module_test(golog controller/golog golog scenario)
-pegaso_module_test(planner controller/planner planner bench)
-pegaso_module_test(monitor controller/monitor monitor scenario)
+pegaso_module_test(planner controller/planner planner scenario)
+pegaso_module_test(monitor controller/monitor monitor loop)
 pegaso_module_test(scenario bench/scenario scenario)
 pegaso_module_test(mc bench/mc mc scenario)
-pegaso_module_test(bench bench bench)
-# The CLI tests of bench/ run the built pegaso.
-if(TARGET bench_test)
-  target_compile_definitions(bench_test PRIVATE PEGASO_BIN="$<TARGET_FILE:pegaso>")
-  add_dependencies(bench_test pegaso)
-endif()
+pegaso_module_test(io bench/io io)
+pegaso_module_test(physics bench/physics physics)
+pegaso_module_test(report bench/report report)
+pegaso_module_test(cli bench/cli cli)
+# The tests of the command line (and of the child processes of bench/io) run
+# the built pegaso.
+foreach(t cli_test io_test)
+  if(TARGET ${t})
+    target_compile_definitions(${t} PRIVATE PEGASO_BIN="$<TARGET_FILE:pegaso>")
+    add_dependencies(${t} pegaso)
+  endif()
+endforeach()
 # Every comment, README and document names only repository paths that exist.
 add_test(NAME doc_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/doc_paths.sh)
 set_tests_properties(doc_paths PROPERTIES LABELS docs)
@@ -40,19 +48,23 @@ set_tests_properties(doc_paths PROPERTIES LABELS docs)
 # test installs it and python3).
 if(TARGET pegaso)
   add_test(NAME report_browser
-           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/report_browser_test.py
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/report/report_browser_test.py
                    $<TARGET_FILE:pegaso> ${PROJECT_SOURCE_DIR})
   set_tests_properties(report_browser PROPERTIES LABELS "bench;browser" TIMEOUT 900)
   # report.html of `pegaso mc` (its plots drawn by gnuplot) on express_pallet
   # and express_pallet_mismatch, rendered by headless Chromium.
   add_test(NAME mc_report_browser
-           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/mc_report_browser_test.py
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/report/mc_report_browser_test.py
                    $<TARGET_FILE:pegaso> ${PROJECT_SOURCE_DIR})
   set_tests_properties(mc_report_browser PROPERTIES LABELS "bench;browser" TIMEOUT 900)
   # bench/slurm on a private single-node Slurm cluster started in a temporary
   # folder (bench/quickstart.sh test installs slurm-wlm and munge).
   add_test(NAME slurm
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/slurm_test.sh
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/slurm/slurm_test.sh
                    $<TARGET_FILE:pegaso> ${PROJECT_SOURCE_DIR})
   set_tests_properties(slurm PROPERTIES LABELS "bench;slurm" TIMEOUT 600)
 endif()
+# The layering check (.ci/layering) on a copy of the tree, and on forbidden
+# includes and links added to it.
+add_test(NAME layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(layering PROPERTIES LABELS layering)

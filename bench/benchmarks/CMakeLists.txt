@@ -4,6 +4,6 @@ file(GLOB BENCHMARK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_benc
 foreach(src ${BENCHMARK_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE bench benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE cli benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE PEGASO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()

@@ -10,7 +10,7 @@
 #include <chrono>
 #include <ctime>
 
-#include "bench/acting.h"
+#include "bench/physics/acting.h"
 #include "bench/scenario/yaml.h"
 
 namespace pegaso {
@@ -92,7 +92,7 @@ void BM_FindPath(benchmark::State& state) {
   Actor actor(s, w, 1);
   for (size_t i = 0; i < index; ++i) actor.execute(plan[i]);
   const State now = w.trueState();
-  const controller::PlanningScene scene = planningScene(w);
+  const controller::PlanningScene scene = controller::planningScene(w);
   int checks = 0, iterations = 0;
   for (auto _ : state) {
     auto path = actor.planner().findPath(plan[index], now, scene);

@@ -1,6 +1,6 @@
 // The closed loop (controller/monitor/monitor.h) on scenarios/express_pallet.yaml
 // with its own failure model and seed: one whole run of the monitor over the
-// physics world (bench/physics_world.h), the world built and settled outside
+// physics world (bench/physics/physics_world.h), the world built and settled outside
 // the timing; its wall time split into physics, planning, rendering, vision
 // and reasoning (counters in seconds), and its ratio to the raw work under
 // it: as many raw mj_step calls as each action stepped, on the same model
@@ -18,7 +18,8 @@
 #include <utility>
 #include <vector>
 
-#include "bench/physics_world.h"
+#include "bench/physics/internal/physics_world_impl.h"
+#include "bench/physics/physics_world.h"
 #include "bench/scenario/yaml.h"
 #include "controller/monitor/model_world.h"
 #include "controller/monitor/monitor.h"
@@ -64,9 +65,9 @@ class Recording : public controller::World {
  private:
   sim::DataPtr copy() {
     const auto t0 = Clock::now();
-    const mjModel* m = w_.simWorld().model();
+    const mjModel* m = PhysicsWorldInternals::simWorld(w_).model();
     sim::DataPtr d = sim::makeData(m);
-    mj_copyData(d.get(), m, w_.simWorld().data());
+    mj_copyData(d.get(), m, PhysicsWorldInternals::simWorld(w_).data());
     copy_seconds += since(t0);
     return d;
   }
@@ -77,7 +78,7 @@ class Recording : public controller::World {
 // action, as many mj_step calls as it stepped (the arm holding its last
 // command); from the data at each observation, a render of every camera.
 std::pair<double, double> rawWork(Recording& rec, PhysicsWorld& w, const ScenarioFile& s) {
-  const mjModel* m = w.simWorld().model();
+  const mjModel* m = PhysicsWorldInternals::simWorld(w).model();
   const auto t0 = Clock::now();
   for (size_t i = 0; i < rec.steps.size(); ++i)
     for (int k = 0; k < rec.steps[i]; ++k) mj_step(m, rec.before_actions[i].get());
@@ -123,7 +124,7 @@ void BM_ClosedLoopPhysics(benchmark::State& state) {
   state.counters["render_s"] = stages.render / n;
   state.counters["vision_s"] = stages.vision / n;
   state.counters["reasoning_s"] = stages.reasoning / n;
-  state.counters["other_s"] = (wall - stages.total()) / n;  // the monitor's glue, truth reads
+  state.counters["other_s"] = (wall - stages.sum()) / n;  // the monitor's glue, truth reads
   state.counters["total_s"] = wall / n;
   state.counters["raw_step_s"] = raw_step / n;
   state.counters["raw_render_s"] = raw_render / n;
@@ -143,12 +144,11 @@ BENCHMARK(BM_ClosedLoopPhysics)
 // diagnoses from run to run).
 void BM_ClosedLoopModelWorld(benchmark::State& state) {
   const fixtures::ClosedLoop& loop = expressPallet();
-  const FailureModel injected = FailureModel::fromSpec(loop.d, loop.s.injected());
-  const controller::Monitor monitor(loop.d, loop.lib, loop.goal, loop.model, loop.settings);
+  const controller::Monitor monitor = loop.monitor();
   uint64_t seed = 0;
   double tasks = 0;
   for (auto _ : state) {
-    controller::ModelWorld world(loop.d, injected, loop.initial, ++seed);
+    controller::ModelWorld world(loop.d, loop.injection, loop.initial, ++seed);
     const controller::RunResult r = monitor.run(world, loop.initial);
     tasks += r.tasks.size();
     benchmark::DoNotOptimize(r.stop);

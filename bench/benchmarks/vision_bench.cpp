@@ -11,9 +11,10 @@
 #include <random>
 #include <string>
 
-#include "bench/arrange_scene.h"
-#include "bench/perceive_scene.h"
+#include "bench/physics/arrange_scene.h"
+#include "bench/physics/perceive_scene.h"
 #include "bench/scenario/yaml.h"
+#include "reasoning/text.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
 #include "tests/fixtures/random_towers.h"
@@ -157,9 +158,8 @@ void registerAll() {
                                             {0.10, 0},  {0, 0.0005}, {0, 0.001},    {0, 0.002},
                                             {0, 0.005}, {0, 0.01},   {0.02, 0.002}, {0.05, 0.005}};
   for (auto [rgb, depth] : grid) {
-    char name[64];
-    std::snprintf(name, sizeof name, "NoiseSweep/rgb:%.3f/depth:%.4f", rgb, depth);
-    benchmark::RegisterBenchmark(name, noiseSweep, rgb, depth)
+    const std::string name = "NoiseSweep/rgb:" + fixed(rgb, 3) + "/depth:" + fixed(depth, 4);
+    benchmark::RegisterBenchmark(name.c_str(), noiseSweep, rgb, depth)
         ->Unit(benchmark::kMillisecond)
         ->Iterations(1);
   }

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "bench/mc/json_io.h"
+#include "reasoning/text.h"
 
 namespace pegaso::mc {
 namespace {
@@ -45,9 +45,7 @@ Interval intervalFromJson(const nlohmann::ordered_json& j) {
 
 std::string toText(const Interval& i) {
   if (!i.value) return "- (none)";
-  char text[64];
-  std::snprintf(text, sizeof text, "%.4f [%.4f, %.4f]", *i.value, i.lo, i.hi);
-  return text;
+  return fixed(*i.value, 4) + " [" + fixed(i.lo, 4) + ", " + fixed(i.hi, 4) + "]";
 }
 
 }  // namespace pegaso::mc

@@ -1,11 +1,11 @@
 #include "bench/mc/params.h"
 
-#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
 #include "bench/mc/json_io.h"
 #include "reasoning/error.h"
+#include "reasoning/text.h"
 
 namespace pegaso::mc {
 namespace {
@@ -34,9 +34,7 @@ std::string contentHash(const ScenarioFile& s) {
   fnv1a(h, readBytes(s.file));
   fnv1a(h, std::string(1, '\0'));
   fnv1a(h, readBytes(s.tasks_path));
-  char text[32];
-  std::snprintf(text, sizeof text, "fnv1a64:%016llx", static_cast<unsigned long long>(h));
-  return text;
+  return "fnv1a64:" + hex(h, 16);
 }
 
 nlohmann::ordered_json toJson(const McParams& p) {

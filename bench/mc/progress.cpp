@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <string>
 
+#include "reasoning/text.h"
+
 namespace pegaso::mc {
 namespace {
 
@@ -13,9 +15,7 @@ constexpr std::chrono::milliseconds kRedraw{250};  // at most four redraws a sec
 
 std::string clock(double seconds) {
   const long s = static_cast<long>(seconds + 0.5);
-  char text[32];
-  std::snprintf(text, sizeof text, "%ld:%02ld:%02ld", s / 3600, s / 60 % 60, s % 60);
-  return text;
+  return std::to_string(s / 3600) + ":" + padded(s / 60 % 60, 2) + ":" + padded(s % 60, 2);
 }
 
 }  // namespace
@@ -39,13 +39,13 @@ void Progress::update(int64_t done, int64_t state_correct, int64_t tasks) {
   const int filled = total_ > 0 ? static_cast<int>(kWidth * done / total_) : kWidth;
   std::string bar(static_cast<size_t>(filled), '#');
   bar.resize(kWidth, '.');
-  char accuracy[32] = "-";
-  if (tasks > 0)
-    std::snprintf(accuracy, sizeof accuracy, "%.4f", static_cast<double>(state_correct) / tasks);
+  const std::string accuracy =
+      tasks > 0 ? fixed(static_cast<double>(state_correct) / tasks, 4) : "-";
   const std::string eta = rate > 0 ? clock(static_cast<double>(total_ - done) / rate) : "-";
-  std::fprintf(stderr, "\r[%s] %lld/%lld  %.1f runs/s  ETA %s  state accuracy %s\033[K",
-               bar.c_str(), static_cast<long long>(done), static_cast<long long>(total_), rate,
-               eta.c_str(), accuracy);
+  const std::string line = "\r[" + bar + "] " + std::to_string(done) + "/" +
+                           std::to_string(total_) + "  " + fixed(rate, 1) + " runs/s  ETA " + eta +
+                           "  state accuracy " + accuracy + "\033[K";
+  std::fputs(line.c_str(), stderr);
   std::fflush(stderr);
   drawn_ = true;
 }

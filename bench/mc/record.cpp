@@ -22,10 +22,11 @@ constexpr std::tuple kTaskKeys{Key{"task", &TaskResult::task},
 constexpr std::tuple kTallyKeys{Key{"observed", &Tally::observed},
                                 Key{"expected", &Tally::expected},
                                 Key{"variance", &Tally::variance}};
+using SecondsKey = Key<RunSeconds, double>;  // the stages' members are StageSeconds'
 constexpr std::tuple kSecondsKeys{
-    Key{"physics", &RunSeconds::physics},     Key{"planning", &RunSeconds::planning},
-    Key{"render", &RunSeconds::render},       Key{"vision", &RunSeconds::vision},
-    Key{"reasoning", &RunSeconds::reasoning}, Key{"total", &RunSeconds::total}};
+    SecondsKey{"physics", &RunSeconds::physics},     SecondsKey{"planning", &RunSeconds::planning},
+    SecondsKey{"render", &RunSeconds::render},       SecondsKey{"vision", &RunSeconds::vision},
+    SecondsKey{"reasoning", &RunSeconds::reasoning}, SecondsKey{"total", &RunSeconds::total}};
 // A run's keys before "tasks" and "injected", then those after them but
 // before "seconds".
 constexpr std::tuple kRunHeadKeys{Key{"run", &RunRecord::run}, Key{"seed", &RunRecord::seed},
@@ -79,11 +80,7 @@ Tally& Tally::operator+=(const Tally& o) {
 }
 
 RunSeconds& RunSeconds::operator+=(const RunSeconds& o) {
-  physics += o.physics;
-  planning += o.planning;
-  render += o.render;
-  vision += o.vision;
-  reasoning += o.reasoning;
+  StageSeconds::operator+=(o);
   total += o.total;
   return *this;
 }

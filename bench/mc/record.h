@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "controller/monitor/truth.h"
+
 namespace pegaso::mc {
 
 // One executed task, scored against the world's truth after it.
@@ -49,10 +51,12 @@ struct Tally {
 };
 using Tallies = std::array<Tally, kKinds>;
 
-// Seconds of one run: the world's stages, the monitor's reasoning, and the
-// wall-clock time of the whole run (building the world included).
-struct RunSeconds {
-  double physics = 0, planning = 0, render = 0, vision = 0, reasoning = 0, total = 0;
+// Seconds of one run: the world's stages and the monitor's reasoning
+// (controller/monitor/truth.h), and the wall-clock time of the whole run
+// (building the world included).
+struct RunSeconds : controller::StageSeconds {
+  double total = 0;
+  using StageSeconds::operator+=;
   RunSeconds& operator+=(const RunSeconds& o);
 };
 // {"physics", "planning", "render", "vision", "reasoning", "total"}.

@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <utility>
+
+#include "reasoning/text.h"
 
 namespace pegaso::mc {
 namespace {
@@ -108,10 +109,8 @@ std::vector<std::string> failedGates(const Summary& s, const std::vector<Gate>& 
                        : g.name == "state_accuracy" ? s.stateAccuracy()
                                                     : s.historyAccuracy();
     if (i.lo >= g.min) continue;
-    char line[160];
-    std::snprintf(line, sizeof line, "gate failed: %s: lower bound %.6g < %.6g", g.name.c_str(),
-                  i.lo, g.min);
-    out.push_back(line);
+    out.push_back("gate failed: " + g.name + ": lower bound " + significant(i.lo, 6) + " < " +
+                  significant(g.min, 6));
   }
   return out;
 }

@@ -6,18 +6,13 @@
 
 #include "bench/mc/score.h"
 #include "bench/mc/tally.h"
-#include "controller/golog/parser.h"
-#include "controller/monitor/model_world.h"
+#include "reasoning/clock.h"
 #include "reasoning/expected_probability.h"
 
 namespace pegaso::mc {
 namespace {
 
 using controller::Truth;
-
-double secondsSince(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
 
 void addTallies(Tallies& to, const Tallies& from) {
   for (int k = 0; k < kKinds; ++k) to[k] += from[k];
@@ -26,47 +21,22 @@ void addTallies(Tallies& to, const Tallies& from) {
 // The world's stages between two truths.
 void addStages(RunSeconds& to, const controller::StageSeconds& now,
                const controller::StageSeconds& before) {
-  to.physics += now.physics - before.physics;
-  to.planning += now.planning - before.planning;
-  to.render += now.render - before.render;
-  to.vision += now.vision - before.vision;
-  to.reasoning += now.reasoning - before.reasoning;
+  to += now - before;
 }
 
 }  // namespace
 
-WorldFactory modelWorldFactory(const ScenarioFile& s) {
-  return [&s](const Domain& d, uint64_t seed) -> std::unique_ptr<controller::World> {
-    return std::make_unique<controller::ModelWorld>(d, FailureModel::fromSpec(d, s.injected()),
-                                                    State::initial(d, s), seed);
-  };
-}
-
-controller::MonitorSettings monitorSettings(const ScenarioFile& s) {
-  controller::MonitorSettings settings =
-      controller::MonitorSettings::fromSpec(s.controller, s.model);
-  settings.sensor = s.vision.sensor_model;
-  return settings;
-}
-
 Trial::Trial(const ScenarioFile& s, WorldFactory factory)
-    : d_(Domain::fromScenario(s)),
-      lib_(golog::loadLibrary(s.tasks_path, d_)),
-      goal_(golog::Goal::fromScenario(d_, s)),
-      model_(FailureModel::fromSpec(d_, s.model)),
-      injection_(FailureModel::fromSpec(d_, s.injected())),
-      injects_model_(s.injected() == s.model),
-      initial_(State::initial(d_, s)),
-      monitor_(d_, lib_, goal_, model_, monitorSettings(s)),
-      factory_(std::move(factory)) {}
+    : loop_(s, std::move(factory)), monitor_(loop_.monitor()) {}
 
 std::pair<double, double> Trial::optimal(const controller::TaskRecord& t) const {
   const Belief belief = Belief::known(t.believed_before);
-  const double optimal = optimalHistoryAccuracy(d_, model_, belief, t.chosen.trace);
+  const double optimal = optimalHistoryAccuracy(loop_.d, loop_.model, belief, t.chosen.trace);
   // What a diagnoser that knew the true model would get: the injection
   // model as the prior and in the diagnosis (docs/design.md, "Monte Carlo").
-  return {optimal, injects_model_ ? optimal
-                                  : optimalHistoryAccuracy(d_, injection_, belief, t.chosen.trace)};
+  return {optimal, loop_.injects_model
+                       ? optimal
+                       : optimalHistoryAccuracy(loop_.d, loop_.injection, belief, t.chosen.trace)};
 }
 
 TaskResult Trial::score(const controller::TaskRecord& t, const Truth& before,
@@ -75,11 +45,11 @@ TaskResult Trial::score(const controller::TaskRecord& t, const Truth& before,
   TaskResult r;
   r.task = t.chosen.task;
   r.ep = t.chosen.ep;
-  r.true_history = toStrings(d_, scored.truth);
-  if (t.diagnosis.consistent) r.diagnosed_history = toStrings(d_, t.diagnosis.best.event);
+  r.true_history = toStrings(loop_.d, scored.truth);
+  if (t.diagnosis.consistent) r.diagnosed_history = toStrings(loop_.d, t.diagnosis.best.event);
   r.history_correct = scored.history_correct;
   r.state_correct = scored.state_correct;
-  r.ideal_reached = idealGoal(d_, t.chosen.ideal)(now.state);
+  r.ideal_reached = idealGoal(loop_.d, t.chosen.ideal)(now.state);
   std::tie(r.optimal, r.optimal_true) =
       *optimal_.get(PlanKey{t.believed_before, t.chosen.trace, {}}, [&] { return optimal(t); });
   r.mismatches = static_cast<int>(now.mismatches.size() - before.mismatches.size());
@@ -88,27 +58,27 @@ TaskResult Trial::score(const controller::TaskRecord& t, const Truth& before,
 }
 
 // The closed loop of one run into r; throws what the world or monitor throws.
-void Trial::loop(RunRecord& r, uint64_t seed) const {
-  const std::unique_ptr<controller::World> world = factory_(d_, seed);
+void Trial::runLoop(RunRecord& r, uint64_t seed) const {
+  const std::unique_ptr<controller::World> world = loop_.world(seed);
   const Truth start = world->truth();
   Truth before = start;
   const controller::RunResult result =
-      monitor_.run(*world, initial_, [&](const controller::TaskRecord& t) {
+      monitor_.run(*world, loop_.initial, [&](const controller::TaskRecord& t) {
         Truth now = world->truth();
         r.tasks.push_back(score(t, before, now));
         // Kept should the run throw later; the normal end sets both in full.
         r.seconds.reasoning += t.reasoning_seconds;
         r.mismatches += r.tasks.back().mismatches;
-        addTallies(r.injected, tallyInjected(d_, injection_, before.state,
+        addTallies(r.injected, tallyInjected(loop_.d, loop_.injection, before.state,
                                              stepsFrom(now.history, before.history.size())));
         before = std::move(now);
       });
   const Truth final = world->truth();
   // A fault ends a task midway: its steps so far follow the last whole task's.
-  addTallies(r.injected, tallyInjected(d_, injection_, before.state,
+  addTallies(r.injected, tallyInjected(loop_.d, loop_.injection, before.state,
                                        stepsFrom(final.history, before.history.size())));
   r.goal_reached = result.stop == controller::StopReason::kGoal;
-  r.goal_true = goal_.holds(final.state);
+  r.goal_true = loop_.goal.holds(final.state);
   r.stop_reason = controller::stopReasonName(result.stop);
   if (result.stop == controller::StopReason::kSimFault) r.sim_fault = result.fault;
   r.mismatches = static_cast<int>(final.mismatches.size() - start.mismatches.size());
@@ -117,12 +87,12 @@ void Trial::loop(RunRecord& r, uint64_t seed) const {
 }
 
 RunRecord Trial::run(int64_t index, uint64_t seed) const {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   RunRecord r;
   r.run = index;
   r.seed = seed;
   try {
-    loop(r, seed);
+    runLoop(r, seed);
   } catch (const std::exception& e) {
     r.goal_reached = r.goal_true = false;
     r.stop_reason = controller::stopReasonName(controller::StopReason::kSimFault);

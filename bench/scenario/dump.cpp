@@ -6,6 +6,7 @@
 
 #include "bench/scenario/field.h"
 #include "bench/scenario/yaml.h"
+#include "reasoning/text.h"
 
 namespace pegaso {
 namespace {
@@ -14,7 +15,7 @@ struct Num {
   double v;
 };
 
-YAML::Emitter& operator<<(YAML::Emitter& out, Num n) { return out << formatNumber(n.v); }
+YAML::Emitter& operator<<(YAML::Emitter& out, Num n) { return out << shortest(n.v); }
 
 template <typename Array>
 void numbers(YAML::Emitter& out, const Array& a, size_t n) {

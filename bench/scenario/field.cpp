@@ -3,14 +3,13 @@
 #include <yaml-cpp/eventhandler.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
 
 #include "reasoning/error.h"
+#include "reasoning/text.h"
 
 namespace pegaso {
 namespace {
@@ -57,18 +56,6 @@ class DocumentStarts : public YAML::EventHandler {
 };
 
 }  // namespace
-
-std::string formatNumber(double v) {
-  char buf[32];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
-std::string showNumber(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 std::string readInputFile(const std::filesystem::path& file, const std::string& what) {
   std::ifstream in(file, std::ios::binary);
@@ -169,19 +156,20 @@ double Field::number() const {
 double Field::numberIn(double lo, double hi) const {
   double v = number();
   if (v < lo || v > hi)
-    fail(showNumber(v) + " is outside [" + showNumber(lo) + ", " + showNumber(hi) + "]");
+    fail(significant(v, 6) + " is outside [" + significant(lo, 6) + ", " + significant(hi, 6) +
+         "]");
   return v;
 }
 
 double Field::positive() const {
   double v = number();
-  if (!(v > 0)) fail("must be > 0, got " + showNumber(v));
+  if (!(v > 0)) fail("must be > 0, got " + significant(v, 6));
   return v;
 }
 
 double Field::nonNegative() const {
   double v = number();
-  if (v < 0) fail("must be >= 0, got " + showNumber(v));
+  if (v < 0) fail("must be >= 0, got " + significant(v, 6));
   return v;
 }
 

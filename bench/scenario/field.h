@@ -72,11 +72,6 @@ class Field {
   std::string path_;
 };
 
-// The shortest text that reads back to the same double ("0.2", "-9.81").
-std::string formatNumber(double v);
-// A number for a message: at most 6 significant digits.
-std::string showNumber(double v);
-
 // What a file holds, for the messages of loadOneDocument: "a scenario
 // needs world, initial, goal", "a scenario is a YAML mapping with at least
 // world, initial and goal", "a scenario is one YAML document".

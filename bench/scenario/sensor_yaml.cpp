@@ -11,6 +11,7 @@
 
 #include "bench/scenario/field.h"
 #include "reasoning/error.h"
+#include "reasoning/text.h"
 
 namespace pegaso {
 namespace {
@@ -32,12 +33,12 @@ std::vector<double> bins(const Field& f) {
   for (const Field& item : items) {
     const double e = item.numberIn(0, 1);
     if (e <= (edges.empty() ? 0.0 : edges.back()))
-      item.fail("bin edges ascend from above 0: " + showNumber(e) + " is not above " +
-                showNumber(edges.empty() ? 0.0 : edges.back()));
+      item.fail("bin edges ascend from above 0: " + significant(e, 6) + " is not above " +
+                significant(edges.empty() ? 0.0 : edges.back(), 6));
     edges.push_back(e);
   }
   if (edges.back() != 1.0)
-    items.back().fail("the last bin edge is 1, got " + showNumber(edges.back()));
+    items.back().fail("the last bin edge is 1, got " + significant(edges.back(), 6));
   return edges;
 }
 
@@ -101,15 +102,15 @@ SensorModel loadSensorModel(const std::filesystem::path& file) {
 std::string dumpSensorModelYaml(const SensorModel& m, const std::string& comment) {
   YAML::Emitter out;
   out << YAML::BeginMap << YAML::Key << "bins" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-  for (double e : m.bin_edges) out << formatNumber(e);
+  for (double e : m.bin_edges) out << shortest(e);
   out << YAML::EndSeq;
   for (const auto& k : kSensorKinds) {
     out << YAML::Key << k.name << YAML::Value << YAML::BeginSeq;
     for (const SensorRates& r : m.rates[static_cast<int>(k.kind)]) {
       out << YAML::Flow << YAML::BeginMap;
-      out << YAML::Key << "says_true_if_true" << YAML::Value << formatNumber(r.says_true_if_true);
+      out << YAML::Key << "says_true_if_true" << YAML::Value << shortest(r.says_true_if_true);
       out << YAML::Key << "count_true" << YAML::Value << r.count_true;
-      out << YAML::Key << "says_true_if_false" << YAML::Value << formatNumber(r.says_true_if_false);
+      out << YAML::Key << "says_true_if_false" << YAML::Value << shortest(r.says_true_if_false);
       out << YAML::Key << "count_false" << YAML::Value << r.count_false << YAML::EndMap;
     }
     out << YAML::EndSeq;

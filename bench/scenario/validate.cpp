@@ -7,6 +7,7 @@
 
 #include "bench/scenario/field.h"
 #include "reasoning/error.h"
+#include "reasoning/text.h"
 #include "sim/arm_geometry.h"
 
 namespace pegaso {
@@ -74,15 +75,16 @@ class Validator {
       double r = std::hypot(l.at[0], l.at[1]);
       if (r < sim::kArmMinReach - kEps || r > sim::kArmMaxReach + kEps)
         fail(line, "landmark " + l.name + " is out of the arm's reach: its centre is " +
-                       showNumber(r) + " m from the base, the reach is [" +
-                       showNumber(sim::kArmMinReach) + ", " + showNumber(sim::kArmMaxReach) +
-                       "] m");
+                       significant(r, 6) + " m from the base, the reach is [" +
+                       significant(sim::kArmMinReach, 6) + ", " +
+                       significant(sim::kArmMaxReach, 6) + "] m");
       for (int k = 0; k < 2; ++k) {
         double lo = pallet.at[k] - pallet.size[k] / 2, hi = pallet.at[k] + pallet.size[k] / 2;
         if (l.at[k] - l.size[k] < lo - kEps || l.at[k] + l.size[k] > hi + kEps)
           fail(line, "landmark " + l.name + " falls off the pallet: its " + "xy"[k] + " spans [" +
-                         showNumber(l.at[k] - l.size[k]) + ", " + showNumber(l.at[k] + l.size[k]) +
-                         "], the pallet's [" + showNumber(lo) + ", " + showNumber(hi) + "]");
+                         significant(l.at[k] - l.size[k], 6) + ", " +
+                         significant(l.at[k] + l.size[k], 6) + "], the pallet's [" +
+                         significant(lo, 6) + ", " + significant(hi, 6) + "]");
       }
       for (size_t j = 0; j < i; ++j) {
         const auto& o = s_.landmarks[j];
@@ -101,9 +103,9 @@ class Validator {
     auto f = spec.halfFootprint();
     if (f[0] > slot.size[0] + kEps || f[1] > slot.size[1] + kEps)
       fail(p.line, "payload " + p.name + " is larger than its slot " + l +
-                       ": footprint half-extent [" + showNumber(f[0]) + ", " + showNumber(f[1]) +
-                       "], slot half-extent [" + showNumber(slot.size[0]) + ", " +
-                       showNumber(slot.size[1]) + "]");
+                       ": footprint half-extent [" + significant(f[0], 6) + ", " +
+                       significant(f[1], 6) + "], slot half-extent [" +
+                       significant(slot.size[0], 6) + ", " + significant(slot.size[1], 6) + "]");
   }
 
   void supportIsLandmark(const Named& support, const char* what) const {

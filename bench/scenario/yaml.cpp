@@ -16,6 +16,7 @@
 #include "controller/golog/parser.h"
 #include "reasoning/domain.h"
 #include "reasoning/error.h"
+#include "reasoning/text.h"
 
 namespace pegaso {
 namespace {
@@ -65,7 +66,7 @@ T within(const Field& f, T v, T lo, T hi, const std::string& unit, const std::st
     if constexpr (std::is_integral_v<T>)
       return std::to_string(x);
     else
-      return showNumber(x);
+      return significant(x, 6);
   };
   if (v < lo || v > hi)
     f.fail(show(v) + unit + " is outside [" + show(lo) + ", " + show(hi) + "]" + unit + " (" + why +
@@ -290,8 +291,8 @@ class Parser {
         terms.append(terms.empty() ? "" : " + ")
             .append(m.first)
             .append(" ")
-            .append(showNumber(*m.second));
-      f.fail("exogenous masses sum above 1 (" + terms + " = " + showNumber(sum) + ")");
+            .append(significant(*m.second, 6));
+      f.fail("exogenous masses sum above 1 (" + terms + " = " + significant(sum, 6) + ")");
     }
   }
 
@@ -397,8 +398,8 @@ class Parser {
       const auto& a = s_.sim.gravity;
       double magnitude = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
       if (magnitude > kMaxGravity)
-        g->fail("magnitude " + showNumber(magnitude) + " m/s^2 is above " +
-                showNumber(kMaxGravity) + " m/s^2 (what the arm holds against)");
+        g->fail("magnitude " + significant(magnitude, 6) + " m/s^2 is above " +
+                significant(kMaxGravity, 6) + " m/s^2 (what the arm holds against)");
     }
   }
 

@@ -18,7 +18,7 @@ namespace {
 // The summary of `runs` runs of scenario `s` in the model world, MC seed 11.
 nlohmann::ordered_json modelMc(const ScenarioFile& s, int64_t runs) {
   std::vector<std::unique_ptr<Trial>> trials;
-  for (int t = 0; t < 2; ++t) trials.push_back(std::make_unique<Trial>(s, modelWorldFactory(s)));
+  for (int t = 0; t < 2; ++t) trials.push_back(std::make_unique<Trial>(s, loop::modelWorlds(s)));
   std::vector<int64_t> indices(runs);
   std::iota(indices.begin(), indices.end(), 0);
   Summary summary;

@@ -38,15 +38,15 @@ TEST(RunAll, ThreadsChangeNothingButTheSeconds) {
   std::vector<int64_t> indices(40);
   std::iota(indices.begin(), indices.end(), 0);
   std::vector<int64_t> order;
-  const auto one = lines(indices, 1, modelWorldFactory(pallet()));
-  const auto three = lines(indices, 3, modelWorldFactory(pallet()), &order);
+  const auto one = lines(indices, 1, loop::modelWorlds(pallet()));
+  const auto three = lines(indices, 3, loop::modelWorlds(pallet()), &order);
   EXPECT_EQ(order, indices) << "handed on in index order";
   EXPECT_EQ(one, three);
 }
 
 TEST(RunAll, RunIDependsOnSAndIAlone) {
-  const auto all = lines({0, 1, 2, 3, 4, 5}, 2, modelWorldFactory(pallet()));
-  const auto some = lines({1, 4}, 2, modelWorldFactory(pallet()));
+  const auto all = lines({0, 1, 2, 3, 4, 5}, 2, loop::modelWorlds(pallet()));
+  const auto some = lines({1, 4}, 2, loop::modelWorlds(pallet()));
   EXPECT_EQ(some[0], all[1]);
   EXPECT_EQ(some[1], all[4]);
   EXPECT_NE(all[1], all[4]);
@@ -60,11 +60,11 @@ TEST(RunAll, FaultingRunsAreRecordedAndTheOthersGoOn) {
     if (seed % 2 == 0)
       return std::make_unique<testing::ThrowingWorld<controller::WorldFault>>(d, pallet(), seed, 2,
                                                                               "diverged");
-    return modelWorldFactory(pallet())(d, seed);
+    return loop::modelWorlds(pallet())(d, seed);
   };
   std::vector<int64_t> indices(16);
   std::iota(indices.begin(), indices.end(), 0);
-  const auto clean = lines(indices, 1, modelWorldFactory(pallet()));
+  const auto clean = lines(indices, 1, loop::modelWorlds(pallet()));
   const auto mixed = lines(indices, 2, faulty);
   ASSERT_EQ(mixed.size(), indices.size());
   int faults = 0;
@@ -85,7 +85,7 @@ TEST(RunAll, ASinkThatThrowsStopsTheRun) {
   std::vector<int64_t> indices(200);
   std::iota(indices.begin(), indices.end(), 0);
   int calls = 0;
-  EXPECT_THROW(runAll(indices, 7, trials(2, modelWorldFactory(pallet())),
+  EXPECT_THROW(runAll(indices, 7, trials(2, loop::modelWorlds(pallet())),
                       [&](const RunRecord&, const std::string&) {
                         if (++calls == 5) throw std::runtime_error("disk full");
                       }),
@@ -95,7 +95,7 @@ TEST(RunAll, ASinkThatThrowsStopsTheRun) {
 
 TEST(RunAll, NoIndicesNoRuns) {
   int calls = 0;
-  runAll({}, 7, trials(2, modelWorldFactory(pallet())),
+  runAll({}, 7, trials(2, loop::modelWorlds(pallet())),
          [&](const RunRecord&, const std::string&) { ++calls; });
   EXPECT_EQ(calls, 0);
 }

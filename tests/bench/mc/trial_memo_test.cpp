@@ -19,11 +19,11 @@ class TrialMemo : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(TrialMemo, ATrialThatRanManyRunsRecordsEachLikeAFreshOne) {
   const ScenarioFile s = loadScenario(fixtures::shippedScenarioPath(GetParam()));
-  const Trial warm(s, modelWorldFactory(s));
+  const Trial warm(s, loop::modelWorlds(s));
   int tasks = 0;
   for (int64_t i = 0; i < 120; ++i) {
     const RunRecord r = warm.run(i, runSeed(s.seed, i));
-    const Trial fresh(s, modelWorldFactory(s));
+    const Trial fresh(s, loop::modelWorlds(s));
     ASSERT_EQ(withoutSeconds(toJsonLine(r)), withoutSeconds(toJsonLine(fresh.run(i, r.seed))))
         << "run " << i;
     tasks += static_cast<int>(r.tasks.size());

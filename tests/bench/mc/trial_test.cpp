@@ -14,7 +14,7 @@ using testing::pallet;
 using testing::ThrowingWorld;
 
 TEST(Trial, AModelRunIsScoredTaskByTask) {
-  const Trial trial(pallet(), modelWorldFactory(pallet()));
+  const Trial trial(pallet(), loop::modelWorlds(pallet()));
   const RunRecord r = trial.run(3, 12345);
   EXPECT_EQ(r.run, 3);
   EXPECT_EQ(r.seed, 12345u);
@@ -46,12 +46,12 @@ TEST(Trial, AModelRunIsScoredTaskByTask) {
 }
 
 TEST(Trial, TheTrueModelsOptimumIsTheBelievedOneUnlessTheInjectionDiffers) {
-  const Trial same(pallet(), modelWorldFactory(pallet()));
+  const Trial same(pallet(), loop::modelWorlds(pallet()));
   for (const TaskResult& t : same.run(0, 321).tasks) EXPECT_EQ(t.optimal_true, t.optimal);
   ScenarioFile harder = pallet();
   harder.injection = harder.model;
   harder.injection->grasp = {0.5, {}};
-  const Trial mismatched(harder, modelWorldFactory(harder));
+  const Trial mismatched(harder, loop::modelWorlds(harder));
   const RunRecord r = mismatched.run(0, 321);
   ASSERT_FALSE(r.tasks.empty());
   int differ = 0;
@@ -110,9 +110,9 @@ TEST(Trial, ATaskThatLookedAgainRecordsItsLooks) {
   ScenarioFile s = pallet();
   for (auto& kind : s.vision.sensor_model.rates) kind[0] = {0.7, 0.2, 0, 0};
   s.controller.max_looks = 3;
-  const RunRecord once = Trial(s, modelWorldFactory(s)).run(0, 321);
+  const RunRecord once = Trial(s, loop::modelWorlds(s)).run(0, 321);
   s.controller.look_again_below = 0.9;
-  const RunRecord again = Trial(s, modelWorldFactory(s)).run(0, 321);
+  const RunRecord again = Trial(s, loop::modelWorlds(s)).run(0, 321);
   ASSERT_FALSE(once.tasks.empty());
   for (const TaskResult& t : once.tasks) EXPECT_FALSE(t.looks.has_value());
   int looked_again = 0;

@@ -4,10 +4,12 @@
 
 #include <random>
 
-#include "bench/acting.h"
 #include "controller/planner/collision.h"
 #include "controller/planner/ik.h"
+#include "controller/planner/planner.h"
+#include "controller/planner/sim_world.h"
 #include "controller/planner/trajectory.h"
+#include "sim/world.h"
 #include "tests/fixtures/world.h"
 
 namespace pegaso::controller {

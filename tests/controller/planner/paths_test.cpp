@@ -5,7 +5,9 @@
 
 #include <random>
 
-#include "bench/acting.h"
+#include "controller/planner/planner.h"
+#include "controller/planner/sim_world.h"
+#include "sim/world.h"
 #include "tests/fixtures/world.h"
 
 namespace pegaso::controller {

@@ -1,0 +1,76 @@
+// `pegaso check SCENARIO [--resolved] [--json]`: load and validate a
+// scenario and its task file; print a summary, or the resolved YAML.
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "bench/cli/command.h"
+#include "bench/scenario/yaml.h"
+
+namespace pegaso::cli {
+namespace {
+
+struct CheckOptions {
+  std::string scenario;
+  bool resolved = false;
+  bool json = false;
+};
+
+nlohmann::json towersJson(const std::vector<Tower>& towers) {
+  nlohmann::json j = nlohmann::json::object();
+  for (auto& [l, stack] : towers) j[l] = stack;
+  return j;
+}
+
+std::string count(size_t n, const std::string& what) {
+  return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+}
+
+std::string summary(const ScenarioFile& s, bool json) {
+  if (json) {
+    nlohmann::json j;
+    j["ok"] = true;
+    j["file"] = s.file;
+    j["name"] = s.name;
+    j["seed"] = s.seed;
+    j["payloads"] = s.payloads.size();
+    j["landmarks"] = s.landmarks.size();
+    j["initial"] = {{"towers", towersJson(s.initial_towers)}, {"ground", s.initial_ground}};
+    if (s.goal_formula.empty())
+      j["goal"] = {{"towers", towersJson(s.goal_towers)}};
+    else
+      j["goal"] = {{"formula", s.goal_formula}};
+    j["tasks"] = s.tasks_path;
+    return j.dump() + "\n";
+  }
+  std::string goal = s.goal_formula.empty() ? count(s.goal_towers.size(), "tower")
+                                            : "formula \"" + s.goal_formula + "\"";
+  return s.name + ": " + count(s.payloads.size(), "payload") + ", " +
+         count(s.landmarks.size(), "landmark") +
+         "; initial: " + count(s.initial_towers.size(), "tower") + ", " +
+         std::to_string(s.initial_ground.size()) + " on ground; goal: " + goal +
+         "; tasks: " + s.tasks_path + "\nOK\n";
+}
+
+}  // namespace
+
+void addCheck(CLI::App& app, Runner* selected) {
+  auto opts = std::make_shared<CheckOptions>();
+  auto* cmd = app.add_subcommand("check", "Validate a scenario and its task file");
+  cmd->add_option("SCENARIO", opts->scenario, "scenario file (YAML)")->required();
+  auto* resolved = cmd->add_flag("--resolved", opts->resolved,
+                                 "print the scenario with every default filled in");
+  cmd->add_flag("--json", opts->json, "print one JSON object")->excludes(resolved);
+  cmd->callback([selected, opts] {
+    *selected = [opts] {
+      ScenarioFile s = loadScenario(opts->scenario);
+      // Everything is computed before anything is printed: no partial output.
+      std::string text = opts->resolved ? dumpScenarioYaml(s) : summary(s, opts->json);
+      std::cout << text << std::flush;
+      return kOk;
+    };
+  });
+}
+
+}  // namespace pegaso::cli

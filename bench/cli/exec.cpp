@@ -1,0 +1,143 @@
+// `pegaso exec SCENARIO --plan P [--seed N] [--json] [--out DIR] [--frames]`:
+// run a fixed plan blindly in physics with failure injection; print the
+// true history, the true final state read from physics, and every
+// realisation mismatch. `--frames` renders both cameras after each action.
+// Realisation mismatches are results (exit 0); physics diverging is a
+// runtime failure (exit 1).
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bench/cli/command.h"
+#include "bench/io/output.h"
+#include "bench/physics/acting.h"
+#include "bench/physics/frame_png.h"
+#include "bench/scenario/state_json.h"
+#include "bench/scenario/yaml.h"
+#include "reasoning/text.h"
+#include "sim/renderer.h"
+
+namespace pegaso::cli {
+namespace {
+
+struct ExecOptions {
+  std::string scenario;
+  std::string plan;
+  std::optional<std::string> seed;
+  bool json = false;
+  std::string out;
+  bool frames = false;
+};
+
+nlohmann::json actionJson(const Domain& d, const ActionReport& r) {
+  Event steps{r.outcome.success ? Step::ok(r.action) : Step::failed(r.action)};
+  if (r.outcome.exogenous.type != ExogenousType::kNone)
+    steps.push_back(Step::nature(r.outcome.exogenous));
+  return {{"action", toString(d, r.action)},
+          {"steps", toStrings(d, steps)},
+          {"planned", r.planned},
+          {"physics_steps", r.physics_steps},
+          {"sim_seconds", r.sim_seconds},
+          {"planner_seconds", r.planner_seconds},
+          {"wall_seconds", r.wall_seconds}};
+}
+
+int exec(const ExecOptions& o) {
+  const ScenarioFile s = loadScenario(o.scenario);
+  const uint64_t seed = seedOr(o.seed, s.seed);
+  const Domain d = Domain::fromScenario(s);
+  checkOneLine(o.plan, "--plan");
+  const Plan plan = parsePlan(d, o.plan);
+  const std::filesystem::path out =
+      o.out.empty() ? std::filesystem::path("out") / s.name : std::filesystem::path(o.out);
+  if (!o.out.empty() || o.frames)
+    checkOutputFolder(out, o.out.empty() ? "the output folder" : "--out");
+
+  // Everything is computed before anything is written or printed.
+  sim::World world(s, s.sim, s.vision, seed);
+  world.settle();
+  Actor actor(s, world, seed);
+  std::unique_ptr<sim::Renderer> renderer;
+  if (o.frames) renderer = std::make_unique<sim::Renderer>(world.model());
+  std::vector<std::pair<std::string, std::string>> frames;  // relative path, PNG
+  nlohmann::json actions = nlohmann::json::array();
+  for (size_t i = 0; i < plan.size(); ++i) {
+    ActionReport r = actor.execute(plan[i]);
+    if (world.unstable())
+      throw std::runtime_error("physics diverged during " + toString(d, plan[i]));
+    actions.push_back(actionJson(d, r));
+    if (!renderer) continue;
+    const std::string index = padded(static_cast<long long>(i + 1), 2);
+    for (const auto& camera : s.vision.cameras)
+      frames.emplace_back(
+          "frames/" + index + "_" + camera + ".png",
+          encodePng(renderer->render(world, camera, s.vision.width, s.vision.height)));
+  }
+  nlohmann::json mismatches = nlohmann::json::array();
+  for (const controller::Mismatch& m : actor.mismatches())
+    mismatches.push_back({{"index", m.index},
+                          {"action", m.action},
+                          {"expected", toJson(d, m.expected)},
+                          {"physical", toJson(d, m.physical)},
+                          {"seed", m.seed},
+                          {"moved", m.moved}});
+  nlohmann::json j = {{"scenario", s.name},
+                      {"seed", seed},
+                      {"plan", toString(d, plan)},
+                      {"history", toStrings(d, actor.history())},
+                      {"state", toJson(d, world.trueState())},
+                      {"mismatches", mismatches},
+                      {"actions", actions}};
+  if (o.frames) {
+    j["frames"] = nlohmann::json::array();
+    for (const auto& f : frames) j["frames"].push_back(f.first);
+  }
+  if (!o.out.empty() || o.frames) {
+    for (const auto& [path, bytes] : frames) writeFileAtomic(out / path, bytes);
+    writeFileAtomic(out / "exec.json", j.dump(2) + "\n");
+  }
+  if (o.json) {
+    std::cout << j.dump() << "\n";
+    return kOk;
+  }
+  std::ostringstream text;
+  text << s.name << " (seed " << seed << "): " << toString(d, plan) << "\n"
+       << "history: " << toString(d, actor.history()) << "\n"
+       << "state: " << j["state"].dump() << "\n";
+  if (actor.mismatches().empty()) text << "mismatches: none\n";
+  for (const controller::Mismatch& m : actor.mismatches()) {
+    text << "mismatch after " << m.action << ": expected " << m.expected.toString(d)
+         << ", physical " << m.physical.toString(d);
+    for (size_t i = 0; i < m.moved.size(); ++i)
+      text << (i == 0 ? "; moved unexplained: " : ", ") << m.moved[i];
+    text << "\n";
+  }
+  if (!o.out.empty() || o.frames) text << "wrote " << (out / "exec.json").string() << "\n";
+  std::cout << text.str() << std::flush;
+  return kOk;
+}
+
+}  // namespace
+
+void addExec(CLI::App& app, Runner* selected) {
+  auto opts = std::make_shared<ExecOptions>();
+  auto* cmd = app.add_subcommand(
+      "exec", "Execute a fixed plan in physics with failure injection: true history and state");
+  cmd->add_option("SCENARIO", opts->scenario, "scenario file (YAML)")->required();
+  cmd->add_option("--plan", opts->plan, "actions separated by ';', e.g. \"goTo(p1); grasp(p1)\"")
+      ->required();
+  cmd->add_option("--seed", opts->seed,
+                  "seed of the world and the injection (default: the scenario's)");
+  cmd->add_flag("--json", opts->json, "print one JSON object");
+  cmd->add_option("--out", opts->out,
+                  "output folder for exec.json and frames (default: out/<scenario name>)");
+  cmd->add_flag("--frames", opts->frames, "write both cameras' frames after each action");
+  cmd->callback([selected, opts] { *selected = [opts] { return exec(*opts); }; });
+}
+
+}  // namespace pegaso::cli

@@ -1,0 +1,33 @@
+// What `pegaso mc`, `pegaso merge` and `pegaso sweep` share (docs/design.md,
+// "Monte Carlo"): the gate options, and finishing an MC's folder: summary.json, then its page
+// report.html, the summary printed, the gates checked (exit 3 when one fails).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include "bench/mc/summary.h"
+#include "bench/scenario/scenario_file.h"
+
+namespace pegaso::cli {
+
+// --min-state-accuracy, --min-history-accuracy, --min-goal-rate.
+struct GateOptions {
+  std::optional<double> state_accuracy, history_accuracy, goal_rate;
+  void addTo(CLI::App* cmd);
+  // The gates given; throws InputError for a threshold that is not finite.
+  std::vector<mc::Gate> gates() const;
+};
+
+// Writes DIR/summary.json, then DIR/report.html (bench/report/mc_html.h);
+// prints the summary (its JSON on one line with `json`, else a few lines of
+// text and where the page is), one line on stderr per failed gate, and one
+// when the page could not be made (gnuplot missing or failing: no
+// report.html). Returns kGateFailed when a gate failed, else
+// kRuntimeFailure when the page could not be made, else kOk.
+int finishMc(const std::filesystem::path& dir, const mc::Summary& summary, const mc::McParams& p,
+             const mc::Timing& timing, bool json, const std::vector<mc::Gate>& gates);
+
+}  // namespace pegaso::cli

@@ -1,0 +1,60 @@
+// `pegaso merge OUT DIR... [--min-...] [--json]`: the shard folders of one
+// Monte Carlo (pegaso mc --shard K/N, every K once, each finished) joined
+// into OUT: mc.json (shard 1/1), runs.jsonl in index order, summary.json;
+// the same files as the unsharded MC's, timing aside (docs/design.md,
+// "Monte Carlo").
+#include "bench/mc/merge.h"
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bench/cli/command.h"
+#include "bench/cli/finish_mc.h"
+#include "bench/io/output.h"
+#include "reasoning/error.h"
+
+namespace pegaso::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct MergeOptions {
+  std::string out;
+  std::vector<std::string> shards;
+  bool json = false;
+  GateOptions gates;
+};
+
+int merge(const MergeOptions& o) {
+  const std::vector<mc::Gate> gates = o.gates.gates();
+  const fs::path out(o.out);
+  checkOutputFolder(out, "OUT");
+  if (fs::exists(out / "runs.jsonl"))
+    throw InputError((out / "runs.jsonl").string() +
+                     ": OUT already holds the runs of a Monte Carlo; choose another folder");
+  std::vector<fs::path> dirs(o.shards.begin(), o.shards.end());
+  const mc::Merged m = mc::mergeShards(dirs);
+  std::string lines;
+  for (const std::string& line : m.runs.lines) lines += line + "\n";
+  writeFileAtomic(out / "mc.json", mc::toJson(m.params).dump(2) + "\n");
+  writeFileAtomic(out / "runs.jsonl", lines);
+  return finishMc(out, m.summary, m.params, m.timing, o.json, gates);
+}
+
+}  // namespace
+
+void addMerge(CLI::App& app, Runner* selected) {
+  auto opts = std::make_shared<MergeOptions>();
+  auto* cmd = app.add_subcommand(
+      "merge", "Join the shard folders of one Monte Carlo into OUT: runs.jsonl, summary.json");
+  cmd->add_option("OUT", opts->out, "output folder")->required();
+  cmd->add_option("DIR", opts->shards, "the shard folders (pegaso mc --shard K/N), every K once")
+      ->required();
+  opts->gates.addTo(cmd);
+  cmd->add_flag("--json", opts->json, "print summary.json's content on one line");
+  cmd->callback([selected, opts] { *selected = [opts] { return merge(*opts); }; });
+}
+
+}  // namespace pegaso::cli

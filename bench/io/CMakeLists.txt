@@ -1,0 +1,2 @@
+# Small I/O helpers: atomic files, PNG, child processes.
+pegaso_library(io reasoning PkgConfig::SPNG)

@@ -1,0 +1,30 @@
+// What executing one action in physics gave: the outcome injected, the
+// work it cost, and the truth check (bench/physics/acting.h executes).
+#pragma once
+
+#include <vector>
+
+#include "reasoning/action.h"
+#include "reasoning/failure_model.h"
+#include "reasoning/state.h"
+
+namespace pegaso {
+
+// One executed action: what was injected, what it cost, and the truth check.
+struct ActionReport {
+  Action action;
+  Outcome outcome;
+  // False when something that had to move found no path (the action's own
+  // motion, or the arm's way to `lost`): the realisation is then incomplete.
+  bool planned = true;
+  int physics_steps = 0;
+  double sim_seconds = 0;
+  double planner_seconds = 0;
+  double wall_seconds = 0;
+  // sit(trans(true history)) computed by reasoning, and the state read from physics.
+  State expected, physical;
+  // Payloads the watch saw move unexplained (Domain order).
+  std::vector<int> moved;
+  bool mismatch() const { return !(expected == physical) || !moved.empty(); }
+};
+}  // namespace pegaso

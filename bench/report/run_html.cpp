@@ -1,0 +1,172 @@
+#include "bench/report/run_html.h"
+
+#include <cstdio>
+#include <sstream>
+#include <vector>
+
+#include "bench/report/run_html_parts.h"
+#include "reasoning/text.h"
+
+namespace pegaso::report {
+namespace {
+
+using html::esc;
+using nlohmann::json;
+
+std::string secondsText(const json& s) {
+  std::ostringstream o;
+  o << fixed(s["total"].get<double>(), 1) << " s (";
+  const char* stages[] = {"physics", "planning", "render", "vision", "reasoning"};
+  for (int i = 0; i < 5; ++i)
+    o << (i ? ", " : "") << stages[i] << " " << fixed(s[stages[i]].get<double>(), 1);
+  return o.str() + ")";
+}
+
+std::string countText(int k, int n) {
+  return std::to_string(k) + " of " + std::to_string(n) + (k == n ? "" : " (wrong ones marked)");
+}
+
+void summary(std::ostream& o, const json& r) {
+  const json& a = r["accuracy"];
+  const int n = a["tasks"].get<int>();
+  const bool stop_ok = r["stop_reason"] == "goal";
+  o << "<header>\n<h1>pegaso run: " << esc(r["scenario"]) << "</h1>\n"
+    << "<table class=\"summary\" id=\"summary\">\n"
+    << html::row("scenario",
+                 esc(r["scenario"]) + " <span class=\"muted\">" + esc(r["file"]) + "</span>")
+    << html::row("seed", esc(r["seed"])) << html::row("world", esc(r["world"]))
+    << html::row("goal", "<code>" + esc(r["goal"]) + "</code>")
+    << html::row("goal reached", html::badge(r["goal_reached"].get<bool>(), "yes", "no") +
+                                     " believed; " +
+                                     html::badge(r["goal_true"].get<bool>(), "holds", "fails") +
+                                     " in the true state")
+    << html::row("stop reason", html::badge(stop_ok, esc(r["stop_reason"]), esc(r["stop_reason"])) +
+                                    " " + esc(r["stop_detail"]))
+    << html::row("tasks", std::to_string(n))
+    << html::row("history diagnosed", countText(a["history_correct"].get<int>(), n))
+    << html::row("believed state true", countText(a["state_correct"].get<int>(), n))
+    << html::row("time", secondsText(r["seconds"])) << "</table>\n</header>\n";
+}
+
+void timeline(std::ostream& o, const json& r) {
+  o << "<nav>\n<h2>Timeline</h2>\n<ol class=\"timeline\">\n";
+  for (const json& t : r["tasks"]) {
+    const std::string id = std::to_string(t["index"].get<int>());
+    o << "<li><a href=\"#task-" << id << "\">" << esc(t["task"]) << "</a> <code>"
+      << esc(html::joined(t["trace"], "; ")) << "</code> EP " << fixed(t["ep"].get<double>(), 4)
+      << " " << html::badge(t["history_correct"].get<bool>(), "diagnosed", "misdiagnosed") << " "
+      << html::badge(t["state_correct"].get<bool>(), "state right", "state wrong") << "</li>\n";
+  }
+  o << "</ol>\n<p class=\"stop\">stopped: <b>" << esc(r["stop_reason"]) << "</b> — "
+    << esc(r["stop_detail"]) << "</p>\n</nav>\n";
+}
+
+void diagnosisLine(std::ostream& o, const json& t) {
+  const json& g = t["diagnosis"];
+  o << "<p class=\"diagnosis\">";
+  if (g["consistent"].get<bool>())
+    o << "diagnosis: explained, probability " << significant(g["probability"].get<double>(), 6)
+      << ", posterior " << significant(g["posterior"].get<double>(), 6) << "; state posterior "
+      << significant(g["state_posterior"].get<double>(), 6);
+  else
+    o << "diagnosis: <b>unexplained</b>: no history of the trace leads to what was observed";
+  o << "; belief from: <b>" << esc(t["belief_source"]) << "</b>; observation "
+    << (t["observed_state"].is_null() ? "fixes no state" : "fixes the state") << "</p>\n";
+  if (g["alternatives"].empty()) return;
+  o << "<ol class=\"alternatives\">\n";
+  for (const json& a : g["alternatives"])
+    o << "<li>alternative <code>" << esc(html::joined(a["history"], " ")) << "</code> probability "
+      << significant(a["probability"].get<double>(), 6) << ", posterior "
+      << significant(a["posterior"].get<double>(), 6)
+      << (a["history"] == t["true_history"] ? " <span class=\"badge ok\">the true history</span>"
+                                            : "")
+      << "</li>\n";
+  o << "</ol>\n";
+}
+
+// A task that looked again (docs/design.md, "The second look"): each look,
+// its percepts that disagree with what its point finally explained, and
+// the explained state's posterior after it.
+void looksTable(std::ostream& o, const json& t) {
+  if (!t.contains("looks")) return;
+  o << "<table class=\"looks\">\n<tr><th>look</th><th>after action</th><th>known percepts</th>"
+    << "<th>disagreeing with the explained state</th><th>state posterior after it</th></tr>\n";
+  for (const json& l : t["looks"]) {
+    std::string disagreeing = "unexplained";
+    if (!l["disagreeing"].is_null()) {
+      disagreeing.clear();
+      for (const json& p : l["disagreeing"])
+        disagreeing += (disagreeing.empty() ? "" : " ") + std::string("<code>") +
+                       esc(p["percept"]) + " = " + std::to_string(p["value"].get<int>()) +
+                       "</code>";
+      if (disagreeing.empty()) disagreeing = "none";
+    }
+    o << "<tr><td>" << l["number"].get<int>() << "</td><td>" << l["executed"].get<int>()
+      << "</td><td>" << l["known_percepts"].get<int>() << "</td><td>" << disagreeing << "</td><td>"
+      << (l["consistent"].get<bool>() ? significant(l["state_posterior"].get<double>(), 6)
+                                      : std::string("unexplained"))
+      << "</td></tr>\n";
+  }
+  o << "</table>\n";
+}
+
+void taskSection(std::ostream& o, const json& t) {
+  const int index = t["index"].get<int>();
+  o << "<section class=\"task\" id=\"task-" << index << "\" data-index=\"" << index
+    << "\" data-task=\"" << esc(t["task"]) << "\">\n<h2>Task " << index + 1 << ": "
+    << esc(t["task"]) << " <span class=\"muted\">EP " << fixed(t["ep"].get<double>(), 4)
+    << ", progress " << fixed(t["progress"].get<double>(), 4) << "</span> "
+    << html::badge(t["history_correct"].get<bool>(), "history diagnosed", "history misdiagnosed")
+    << " " << html::badge(t["state_correct"].get<bool>(), "state right", "state wrong")
+    << "</h2>\n<p class=\"trace\">trace: <code>" << esc(html::joined(t["trace"], "; "))
+    << "</code></p>\n";
+  html::instances(o, t);
+  html::frames(o, t["frames"]);
+  diagnosisLine(o, t);
+  looksTable(o, t);
+  o << "<div class=\"compare\">\n";
+  html::histories(o, t["true_history"], t["diagnosis"]["history"], "true history",
+                  "diagnosed history");
+  html::states(o, t["believed_state"], t["true_state"]);
+  o << "</div>\n";
+  html::mismatches(o, t["mismatches"]);
+  o << "<p class=\"muted\">" << secondsText(t["seconds"]) << "</p>\n</section>\n";
+}
+
+void runSection(std::ostream& o, const json& r) {
+  o << "<section class=\"run\" id=\"run\">\n<h2>The whole run</h2>\n";
+  if (!r["fault"].is_null())
+    o << "<p class=\"fault\">the world faulted: " << esc(r["fault"]) << "</p>\n";
+  if (!r["refused"].empty()) {
+    o << "<h3>Refused instances (EP below min_safety " << fixed(r["min_safety"].get<double>(), 4)
+      << ")</h3>\n";
+    html::instanceTable(o, json::array(), json::array(), r["refused"]);
+  }
+  o << "<h3>True history</h3>\n<ol class=\"run-history\">\n";
+  for (const json& t : r["tasks"])
+    o << "<li>" << esc(t["task"]) << ": " << html::steps(t["true_history"]) << "</li>\n";
+  if (!r["unfinished_history"].empty())
+    o << "<li>unfinished: " << html::steps(r["unfinished_history"]) << "</li>\n";
+  o << "</ol>\n<h3>Final state</h3>\n";
+  html::states(o, r["final_believed_state"], r["final_true_state"]);
+  html::mismatches(o, r["mismatches"]);
+  o << "</section>\n";
+}
+
+}  // namespace
+
+std::string reportHtml(const json& r) {
+  std::ostringstream o;
+  o << html::pageStart(
+      "pegaso run: " + html::text(r["scenario"]) + " (seed " + html::text(r["seed"]) + ")",
+      html::kRunStyle);
+  summary(o, r);
+  timeline(o, r);
+  o << "<main>\n";
+  for (const json& t : r["tasks"]) taskSection(o, t);
+  runSection(o, r);
+  o << "</main>\n" << html::kPageEnd;
+  return o.str();
+}
+
+}  // namespace pegaso::report
