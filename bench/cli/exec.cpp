@@ -34,7 +34,7 @@ struct ExecOptions {
   bool frames = false;
 };
 
-nlohmann::json actionJson(const Domain& d, const ActionReport& r) {
+nlohmann::json actionJson(const Domain& d, const physics::ActionReport& r) {
   Event steps{r.outcome.success ? Step::ok(r.action) : Step::failed(r.action)};
   if (r.outcome.exogenous.type != ExogenousType::kNone)
     steps.push_back(Step::nature(r.outcome.exogenous));
@@ -47,27 +47,46 @@ nlohmann::json actionJson(const Domain& d, const ActionReport& r) {
           {"wall_seconds", r.wall_seconds}};
 }
 
-int exec(const ExecOptions& o) {
-  const ScenarioFile s = loadScenario(o.scenario);
-  const uint64_t seed = seedOr(o.seed, s.seed);
-  const Domain d = Domain::fromScenario(s);
-  checkOneLine(o.plan, "--plan");
-  const Plan plan = parsePlan(d, o.plan);
-  const std::filesystem::path out =
-      o.out.empty() ? std::filesystem::path("out") / s.name : std::filesystem::path(o.out);
-  if (!o.out.empty() || o.frames)
-    checkOutputFolder(out, o.out.empty() ? "the output folder" : "--out");
+using Files = std::vector<std::pair<std::string, std::string>>;  // relative path, bytes
 
-  // Everything is computed before anything is written or printed.
-  sim::World world(s, s.sim, s.vision, seed);
-  world.settle();
-  Actor actor(s, world, seed);
-  std::unique_ptr<sim::Renderer> renderer;
-  if (o.frames) renderer = std::make_unique<sim::Renderer>(world.model());
-  std::vector<std::pair<std::string, std::string>> frames;  // relative path, PNG
-  nlohmann::json actions = nlohmann::json::array();
+// The mismatches of `actor` as exec.json writes them.
+nlohmann::json mismatchesJson(const Domain& d, const physics::Actor& actor) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const monitor::Mismatch& m : actor.mismatches())
+    j.push_back({{"index", m.index},
+                 {"action", m.action},
+                 {"expected", toJson(d, m.expected)},
+                 {"physical", toJson(d, m.physical)},
+                 {"seed", m.seed},
+                 {"moved", m.moved}});
+  return j;
+}
+
+// What exec prints without --json.
+std::string execText(const ScenarioFile& s, const Domain& d, uint64_t seed, const Plan& plan,
+                     const physics::Actor& actor, const nlohmann::json& j) {
+  std::ostringstream text;
+  text << s.name << " (seed " << seed << "): " << toString(d, plan) << "\n"
+       << "history: " << toString(d, actor.history()) << "\n"
+       << "state: " << j["state"].dump() << "\n";
+  if (actor.mismatches().empty()) text << "mismatches: none\n";
+  for (const monitor::Mismatch& m : actor.mismatches()) {
+    text << "mismatch after " << m.action << ": expected " << m.expected.toString(d)
+         << ", physical " << m.physical.toString(d);
+    for (size_t i = 0; i < m.moved.size(); ++i)
+      text << (i == 0 ? "; moved unexplained: " : ", ") << m.moved[i];
+    text << "\n";
+  }
+  return text.str();
+}
+
+// Executes `plan` in `world` through `actor`, each action's report in
+// `actions` and, with `renderer`, every camera's frame after it in `frames`.
+void executePlan(const ScenarioFile& s, const Domain& d, const Plan& plan, sim::World& world,
+                 physics::Actor& actor, sim::Renderer* renderer, nlohmann::json& actions,
+                 Files& frames) {
   for (size_t i = 0; i < plan.size(); ++i) {
-    ActionReport r = actor.execute(plan[i]);
+    physics::ActionReport r = actor.execute(plan[i]);
     if (world.unstable())
       throw std::runtime_error("physics diverged during " + toString(d, plan[i]));
     actions.push_back(actionJson(d, r));
@@ -76,49 +95,52 @@ int exec(const ExecOptions& o) {
     for (const auto& camera : s.vision.cameras)
       frames.emplace_back(
           "frames/" + index + "_" + camera + ".png",
-          encodePng(renderer->render(world, camera, s.vision.width, s.vision.height)));
+          physics::encodePng(renderer->render(world, camera, s.vision.width, s.vision.height)));
   }
-  nlohmann::json mismatches = nlohmann::json::array();
-  for (const controller::Mismatch& m : actor.mismatches())
-    mismatches.push_back({{"index", m.index},
-                          {"action", m.action},
-                          {"expected", toJson(d, m.expected)},
-                          {"physical", toJson(d, m.physical)},
-                          {"seed", m.seed},
-                          {"moved", m.moved}});
+}
+
+int exec(const ExecOptions& o) {
+  const ScenarioFile s = loadScenario(o.scenario);
+  const uint64_t seed = seedOr(o.seed, s.seed);
+  const Domain d = Domain::fromScenario(s);
+  checkOneLine(o.plan, "--plan");
+  const Plan plan = parsePlan(d, o.plan);
+  const bool writes = !o.out.empty() || o.frames;
+  const std::filesystem::path out =
+      o.out.empty() ? std::filesystem::path("out") / s.name : std::filesystem::path(o.out);
+  if (writes) io::checkOutputFolder(out, o.out.empty() ? "the output folder" : "--out");
+
+  // Everything is computed before anything is written or printed.
+  sim::World world(s, s.sim, s.vision, seed);
+  world.settle();
+  physics::Actor actor(s, world, seed);
+  std::unique_ptr<sim::Renderer> renderer;
+  if (o.frames) renderer = std::make_unique<sim::Renderer>(world.model());
+  Files frames;
+  nlohmann::json actions = nlohmann::json::array();
+  executePlan(s, d, plan, world, actor, renderer.get(), actions, frames);
   nlohmann::json j = {{"scenario", s.name},
                       {"seed", seed},
                       {"plan", toString(d, plan)},
                       {"history", toStrings(d, actor.history())},
                       {"state", toJson(d, world.trueState())},
-                      {"mismatches", mismatches},
+                      {"mismatches", mismatchesJson(d, actor)},
                       {"actions", actions}};
   if (o.frames) {
     j["frames"] = nlohmann::json::array();
     for (const auto& f : frames) j["frames"].push_back(f.first);
   }
-  if (!o.out.empty() || o.frames) {
-    for (const auto& [path, bytes] : frames) writeFileAtomic(out / path, bytes);
-    writeFileAtomic(out / "exec.json", j.dump(2) + "\n");
+  if (writes) {
+    for (const auto& [path, bytes] : frames) io::writeFileAtomic(out / path, bytes);
+    io::writeFileAtomic(out / "exec.json", j.dump(2) + "\n");
   }
   if (o.json) {
     std::cout << j.dump() << "\n";
     return kOk;
   }
-  std::ostringstream text;
-  text << s.name << " (seed " << seed << "): " << toString(d, plan) << "\n"
-       << "history: " << toString(d, actor.history()) << "\n"
-       << "state: " << j["state"].dump() << "\n";
-  if (actor.mismatches().empty()) text << "mismatches: none\n";
-  for (const controller::Mismatch& m : actor.mismatches()) {
-    text << "mismatch after " << m.action << ": expected " << m.expected.toString(d)
-         << ", physical " << m.physical.toString(d);
-    for (size_t i = 0; i < m.moved.size(); ++i)
-      text << (i == 0 ? "; moved unexplained: " : ", ") << m.moved[i];
-    text << "\n";
-  }
-  if (!o.out.empty() || o.frames) text << "wrote " << (out / "exec.json").string() << "\n";
-  std::cout << text.str() << std::flush;
+  std::string text = execText(s, d, seed, plan, actor, j);
+  if (writes) text += "wrote " + (out / "exec.json").string() + "\n";
+  std::cout << text << std::flush;
   return kOk;
 }
 

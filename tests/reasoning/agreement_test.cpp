@@ -146,6 +146,84 @@ TEST(Agreement, DiagnosisMatchesLeafEnumeration) {
   std::printf("explained %d, unexplained %d, tied at the top %d\n", explained, unexplained, ties);
 }
 
+// Now and then a tower on ground in `b`: a clear payload there onto another.
+void stackOnGround(const Domain& d, Belief& b, rc::Rng& r) {
+  const int np = d.numPayloads();
+  for (auto& w : b.worlds) {
+    State& s = w.first;
+    const int x = rc::uniform(r, 0, np - 1), y = rc::uniform(r, 0, np - 1);
+    if (x != y && s.support(x) == d.ground() && s.clear(x) && s.clear(y) &&
+        s.support(y) != State::kHeld && s.bottom(d, y) == d.ground() && s.ee() != x)
+      s.setOn(x, y);
+  }
+}
+
+// Tasks on the first few payloads, one after the other, and some loose
+// actions.
+Plan taskPlan(const Domain& d, rc::Rng& r) {
+  const int np = d.numPayloads(), nl = d.numLandmarks();
+  const int named = rc::uniform(r, 1, np);
+  int task = 0;
+  Plan plan;
+  const int length = rc::uniform(r, 0, 10);
+  while (static_cast<int>(plan.size()) < length) {
+    const int x = rc::uniform(r, 0, 1) ? task++ % named : rc::uniform(r, 0, named - 1);
+    const PlaceId y =
+        rc::uniform(r, 0, 2) ? d.landmark(rc::uniform(r, 0, nl - 1)) : rc::uniform(r, 0, np - 1);
+    switch (rc::uniform(r, 0, 6)) {
+      case 0:
+        plan.push_back(Action::goTo(rc::uniform(r, 0, 2) ? x : d.l0()));
+        break;
+      case 1:
+        plan.push_back(Action::grasp(x));
+        break;
+      case 2:
+        plan.push_back(Action::moveTo(x, y));
+        break;
+      default:
+        for (Action a :
+             {Action::goTo(x), Action::grasp(x), Action::moveTo(x, y), Action::goTo(d.l0())})
+          plan.push_back(a);
+    }
+  }
+  plan.resize(length);
+  return plan;
+}
+
+// A leaf's percepts, with the positions of all payloads, or of most,
+// unknown; now and then an unrelated state's.
+Percepts partialObservation(const Domain& d, const std::vector<oracle::Leaf>& ls, rc::Rng& r) {
+  const State* leaf = rc::uniform(r, 0, 9) && !ls.empty()
+                          ? &ls[rc::uniform(r, 0, static_cast<int>(ls.size()) - 1)].state
+                          : nullptr;
+  Percepts ps = rc::observation(d, leaf ? *leaf : rc::state(d, r), r);
+  const bool all = rc::uniform(r, 0, 1);
+  for (auto& q : ps)
+    if ((q.kind == PerceptKind::kIsOn || q.kind == PerceptKind::kIsClear) &&
+        (all || rc::uniform(r, 0, 3)))
+      q.value = PerceptValue::kUnknown;
+  return ps;
+}
+
+// Whether lumping relabels consistent final states of `ls`, and whether it
+// merges distinct ones.
+std::pair<bool, bool> lumpingEffect(const Domain& d, const Belief& b, const Plan& plan,
+                                    const Percepts& ps, const std::vector<oracle::Leaf>& ls) {
+  const DeadPayloads dead(d, b, plan, ps);
+  std::set<std::vector<int8_t>> states, forms;
+  bool relabeled = false;
+  for (auto& x : ls) {
+    if (!consistent(d, x.state, ps)) continue;
+    std::vector<uint64_t> words((x.state.packedSize() + 7) / 8, 0);
+    PackedState packed{reinterpret_cast<int8_t*>(words.data()), x.state.numPayloads()};
+    x.state.pack(packed.bytes);
+    states.emplace(packed.bytes, packed.bytes + x.state.packedSize());
+    relabeled = dead.canonicalise(packed, plan.size()) || relabeled;
+    forms.emplace(packed.bytes, packed.bytes + x.state.packedSize());
+  }
+  return {relabeled, forms.size() < states.size()};
+}
+
 // Partial observations of worlds of up to six payloads where plans name a
 // few of them: the payloads they are done with become dead and their
 // permutations are lumped, from the initial worlds on or from a layer on.
@@ -160,75 +238,19 @@ TEST(Agreement, LumpedDiagnosisMatchesLeafEnumeration) {
     const Domain d(p, l);
     const FailureModel m = rc::model(d, r);
     Belief b = rc::belief(d, r);
-    // Now and then a tower on ground: a clear payload there onto another.
-    for (auto& w : b.worlds) {
-      State& s = w.first;
-      const int x = rc::uniform(r, 0, np - 1), y = rc::uniform(r, 0, np - 1);
-      if (x != y && s.support(x) == d.ground() && s.clear(x) && s.clear(y) &&
-          s.support(y) != State::kHeld && s.bottom(d, y) == d.ground() && s.ee() != x)
-        s.setOn(x, y);
-    }
-    // Tasks on the first few payloads, one after the other, and some loose
-    // actions.
-    const int named = rc::uniform(r, 1, np);
-    int task = 0;
-    Plan plan;
-    const int length = rc::uniform(r, 0, 10);
-    while (static_cast<int>(plan.size()) < length) {
-      const int x = rc::uniform(r, 0, 1) ? task++ % named : rc::uniform(r, 0, named - 1);
-      const PlaceId y =
-          rc::uniform(r, 0, 2) ? d.landmark(rc::uniform(r, 0, nl - 1)) : rc::uniform(r, 0, np - 1);
-      switch (rc::uniform(r, 0, 6)) {
-        case 0:
-          plan.push_back(Action::goTo(rc::uniform(r, 0, 2) ? x : d.l0()));
-          break;
-        case 1:
-          plan.push_back(Action::grasp(x));
-          break;
-        case 2:
-          plan.push_back(Action::moveTo(x, y));
-          break;
-        default:
-          for (Action a :
-               {Action::goTo(x), Action::grasp(x), Action::moveTo(x, y), Action::goTo(d.l0())})
-            plan.push_back(a);
-      }
-    }
-    plan.resize(length);
+    stackOnGround(d, b, r);
+    const Plan plan = taskPlan(d, r);
     const auto ls = oracle::leaves(d, m, b, plan);
-    // A leaf's percepts, with the positions of all payloads, or of most,
-    // unknown; now and then an unrelated state's.
-    const State* leaf = rc::uniform(r, 0, 9) && !ls.empty()
-                            ? &ls[rc::uniform(r, 0, static_cast<int>(ls.size()) - 1)].state
-                            : nullptr;
-    Percepts ps = rc::observation(d, leaf ? *leaf : rc::state(d, r), r);
-    const bool all = rc::uniform(r, 0, 1);
-    for (auto& q : ps)
-      if ((q.kind == PerceptKind::kIsOn || q.kind == PerceptKind::kIsClear) &&
-          (all || rc::uniform(r, 0, 3)))
-        q.value = PerceptValue::kUnknown;
+    const Percepts ps = partialObservation(d, ls, r);
     const int k = rc::uniform(r, 0, 4);
     const int lump_from = rc::uniform(r, 0, 2) ? 0 : rc::uniform(r, 1, 8);
     for (Preference pref : {Preference::kMap, Preference::kPaper}) {
       checkDiagnosis(d, m, b, plan, ls, ps, pref, k, c, lump_from);
       if (HasFatalFailure()) return;
     }
-    // Whether lumping relabels consistent final states here, and merges
-    // distinct ones.
-    const DeadPayloads dead(d, b, plan, ps);
-    std::set<std::vector<int8_t>> states, forms;
-    bool relabeled = false;
-    for (auto& x : ls) {
-      if (!consistent(d, x.state, ps)) continue;
-      std::vector<uint64_t> words((x.state.packedSize() + 7) / 8, 0);
-      PackedState packed{reinterpret_cast<int8_t*>(words.data()), x.state.numPayloads()};
-      x.state.pack(packed.bytes);
-      states.emplace(packed.bytes, packed.bytes + x.state.packedSize());
-      relabeled = dead.canonicalise(packed, plan.size()) || relabeled;
-      forms.emplace(packed.bytes, packed.bytes + x.state.packedSize());
-    }
+    const auto [relabeled, merged] = lumpingEffect(d, b, plan, ps, ls);
     relabeling += relabeled;
-    merging += forms.size() < states.size();
+    merging += merged;
   }
   EXPECT_GT(relabeling, 250);
   EXPECT_GT(merging, 25);
