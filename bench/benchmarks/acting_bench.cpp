@@ -52,13 +52,13 @@ void BM_Action(benchmark::State& state) {
     state.PauseTiming();
     sim::World w(s, s.sim, s.vision, 1);
     w.settle();
-    Actor actor(s, w, 1);
+    physics::Actor actor(s, w, 1);
     for (size_t i = 0; i < index; ++i) actor.execute(plan[i]);
     sim::DataPtr start = sim::makeData(w.model());
     mj_copyData(start.get(), w.model(), w.data());
     state.ResumeTiming();
     const double c0 = cpuNow();
-    const ActionReport r = actor.execute(plan[index]);
+    const physics::ActionReport r = actor.execute(plan[index]);
     cpu += cpuNow() - c0;
     state.PauseTiming();
     raw += rawSteps(w.model(), start.get(), r.physics_steps);
@@ -89,10 +89,10 @@ void BM_FindPath(benchmark::State& state) {
   const size_t index = static_cast<size_t>(state.range(0));
   sim::World w(s, s.sim, s.vision, 1);
   w.settle();
-  Actor actor(s, w, 1);
+  physics::Actor actor(s, w, 1);
   for (size_t i = 0; i < index; ++i) actor.execute(plan[i]);
   const State now = w.trueState();
-  const controller::PlanningScene scene = controller::planningScene(w);
+  const planner::PlanningScene scene = planner::planningScene(w);
   int checks = 0, iterations = 0;
   for (auto _ : state) {
     auto path = actor.planner().findPath(plan[index], now, scene);
@@ -115,7 +115,7 @@ void BM_PickAndPlace(benchmark::State& state) {
     state.PauseTiming();
     sim::World w(s, s.sim, s.vision, 1);
     w.settle();
-    Actor actor(s, w, 1);
+    physics::Actor actor(s, w, 1);
     state.ResumeTiming();
     for (size_t i = 0; i < plan.size(); ++i) {
       const double t = actor.execute(plan[i]).sim_seconds;

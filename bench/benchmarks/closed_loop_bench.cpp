@@ -44,19 +44,19 @@ const fixtures::ClosedLoop& expressPallet() {
 
 // The physics world, with a copy of the simulator's data before each action
 // and at each observation (the copies' time is kept, to take out of the run's).
-class Recording : public controller::World {
+class Recording : public monitor::World {
  public:
-  explicit Recording(PhysicsWorld& w) : w_(w) {}
+  explicit Recording(physics::PhysicsWorld& w) : w_(w) {}
   void execute(const Action& a) override {
     before_actions.push_back(copy());
     w_.execute(a);
     steps.push_back(w_.reports().back().physics_steps);
   }
-  controller::Observation observe() override {
+  monitor::Observation observe() override {
     at_observations.push_back(copy());
     return w_.observe();
   }
-  controller::Truth truth() const override { return w_.truth(); }
+  monitor::Truth truth() const override { return w_.truth(); }
 
   std::vector<sim::DataPtr> before_actions, at_observations;
   std::vector<int> steps;  // per action
@@ -65,20 +65,20 @@ class Recording : public controller::World {
  private:
   sim::DataPtr copy() {
     const auto t0 = Clock::now();
-    const mjModel* m = PhysicsWorldInternals::simWorld(w_).model();
+    const mjModel* m = physics::PhysicsWorldInternals::simWorld(w_).model();
     sim::DataPtr d = sim::makeData(m);
-    mj_copyData(d.get(), m, PhysicsWorldInternals::simWorld(w_).data());
+    mj_copyData(d.get(), m, physics::PhysicsWorldInternals::simWorld(w_).data());
     copy_seconds += since(t0);
     return d;
   }
-  PhysicsWorld& w_;
+  physics::PhysicsWorld& w_;
 };
 
 // Seconds of the raw work under a recorded run: from the data before each
 // action, as many mj_step calls as it stepped (the arm holding its last
 // command); from the data at each observation, a render of every camera.
-std::pair<double, double> rawWork(Recording& rec, PhysicsWorld& w, const ScenarioFile& s) {
-  const mjModel* m = PhysicsWorldInternals::simWorld(w).model();
+std::pair<double, double> rawWork(Recording& rec, physics::PhysicsWorld& w, const ScenarioFile& s) {
+  const mjModel* m = physics::PhysicsWorldInternals::simWorld(w).model();
   const auto t0 = Clock::now();
   for (size_t i = 0; i < rec.steps.size(); ++i)
     for (int k = 0; k < rec.steps[i]; ++k) mj_step(m, rec.before_actions[i].get());
@@ -93,22 +93,22 @@ std::pair<double, double> rawWork(Recording& rec, PhysicsWorld& w, const Scenari
 
 void BM_ClosedLoopPhysics(benchmark::State& state) {
   const fixtures::ClosedLoop& loop = expressPallet();
-  controller::StageSeconds stages;
+  monitor::StageSeconds stages;
   double wall = 0, raw_step = 0, raw_render = 0, steps = 0, frames = 0, tasks = 0;
   for (auto _ : state) {
     state.PauseTiming();
-    auto world = std::make_unique<PhysicsWorld>(loop.s, loop.s.seed);
+    auto world = std::make_unique<physics::PhysicsWorld>(loop.s, loop.s.seed);
     Recording rec(*world);
     state.ResumeTiming();
     const auto t0 = Clock::now();
-    const controller::RunResult r = loop.run(rec);
+    const monitor::RunResult r = loop.run(rec);
     wall += since(t0) - rec.copy_seconds;
     state.PauseTiming();
-    if (r.stop != controller::StopReason::kGoal) state.SkipWithError("the goal was not reached");
-    controller::StageSeconds s = world->truth().seconds;
+    if (r.stop != monitor::StopReason::kGoal) state.SkipWithError("the goal was not reached");
+    monitor::StageSeconds s = world->truth().seconds;
     s.reasoning = r.reasoning_seconds;
     stages += s;
-    const PhysicsWorldCounts& c = world->counts();
+    const physics::PhysicsWorldCounts& c = world->counts();
     const auto [step_s, render_s] = rawWork(rec, *world, loop.s);
     raw_step += step_s;
     raw_render += render_s;
@@ -144,12 +144,12 @@ BENCHMARK(BM_ClosedLoopPhysics)
 // diagnoses from run to run).
 void BM_ClosedLoopModelWorld(benchmark::State& state) {
   const fixtures::ClosedLoop& loop = expressPallet();
-  const controller::Monitor monitor = loop.monitor();
+  const monitor::Monitor monitor = loop.monitor();
   uint64_t seed = 0;
   double tasks = 0;
   for (auto _ : state) {
-    controller::ModelWorld world(loop.d, loop.injection, loop.initial, ++seed);
-    const controller::RunResult r = monitor.run(world, loop.initial);
+    monitor::ModelWorld world(loop.d, loop.injection, loop.initial, ++seed);
+    const monitor::RunResult r = monitor.run(world, loop.initial);
     tasks += r.tasks.size();
     benchmark::DoNotOptimize(r.stop);
   }

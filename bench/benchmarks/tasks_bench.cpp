@@ -18,13 +18,13 @@ struct Large {
   golog::Library lib = golog::loadLibrary(sc.tasks_path, d);
   golog::Goal goal = golog::Goal::fromScenario(d, sc);
   FailureModel model = FailureModel::fromSpec(d, sc.model);
-  TaskChoiceSettings settings = TaskChoiceSettings::fromSpec(sc.controller);
+  golog::TaskChoiceSettings settings = golog::TaskChoiceSettings::fromSpec(sc.controller);
   std::vector<State> run;  // the states met before each task, up to the goal
 
   Large() {
     State s = State::initial(d, sc);
     for (int t = 0; t < sc.controller.max_tasks; ++t) {
-      TaskChoice c = chooseTask(lib, goal, model, Belief::known(s), settings);
+      golog::TaskChoice c = chooseTask(lib, goal, model, Belief::known(s), settings);
       if (c.goal_reached || !c.chosen()) break;
       run.push_back(s);
       s = c.chosen()->ideal;
@@ -42,7 +42,7 @@ void BM_ChooseTaskLargeInitial(benchmark::State& state) {
   Belief b = Belief::known(l.run.front());
   size_t instances = 0;
   for (auto _ : state) {
-    TaskChoice c = chooseTask(l.lib, l.goal, l.model, b, l.settings);
+    golog::TaskChoice c = chooseTask(l.lib, l.goal, l.model, b, l.settings);
     instances = c.instances.size();
     benchmark::DoNotOptimize(c);
   }
@@ -59,7 +59,7 @@ void BM_ChooseTaskLargeRun(benchmark::State& state) {
   const Large& l = large();
   size_t i = 0, instances = 0;
   for (auto _ : state) {
-    TaskChoice c = chooseTask(l.lib, l.goal, l.model, Belief::known(l.run[i]), l.settings);
+    golog::TaskChoice c = chooseTask(l.lib, l.goal, l.model, Belief::known(l.run[i]), l.settings);
     instances += c.instances.size();
     benchmark::DoNotOptimize(c);
     i = (i + 1) % l.run.size();

@@ -38,12 +38,12 @@ struct Rig {
         s(settled.s),
         world(settled.world),
         renderer(world.model()),
-        perceiver(visionScene(s, world)) {}
-  Scene scene() { return {renderViews(renderer, world, s), world.trueState()}; }
+        perceiver(physics::visionScene(s, world)) {}
+  Scene scene() { return {physics::renderViews(renderer, world, s), world.trueState()}; }
   // Rearranged into a random valid state drawn from `seed`.
   Scene rearranged(uint64_t seed, fixtures::RandomStateOptions o = {}) {
     std::mt19937_64 rng(seed);
-    arrangeScene(world, s, fixtures::randomTowers(s, rng, o), seed);
+    physics::arrangeScene(world, s, fixtures::randomTowers(s, rng, o), seed);
     return scene();
   }
   fixtures::SettledWorld settled;

@@ -64,7 +64,7 @@ std::string fileComment(const ScenarioFile& s, int64_t samples, uint64_t seed) {
   return o.str();
 }
 
-nlohmann::json toJson(const SceneCalibration& c, const std::string& out, int64_t samples) {
+nlohmann::json toJson(const physics::SceneCalibration& c, const std::string& out, int64_t samples) {
   nlohmann::json kinds = nlohmann::json::object();
   for (const auto& k : kSensorKinds) {
     nlohmann::json bins = nlohmann::json::array();
@@ -80,7 +80,7 @@ nlohmann::json toJson(const SceneCalibration& c, const std::string& out, int64_t
   return {{"out", out}, {"samples", samples}, {"redrawn", c.redrawn}, {"rates", kinds}};
 }
 
-std::string toText(const SceneCalibration& c, const std::string& out, int64_t samples) {
+std::string toText(const physics::SceneCalibration& c, const std::string& out, int64_t samples) {
   std::ostringstream o;
   o << samples << " arrangements (" << c.redrawn << " redrawn) -> " << out << "\n"
     << "kind       bin            true  P(1|true)    false  P(1|false)\n";
@@ -111,10 +111,10 @@ int runCalibrate(const CalibrateOptions& o) {
   const std::filesystem::path out(o.out);
   if (out.filename().empty() || std::filesystem::is_directory(out))
     throw InputError("--out: expected a file name, got " + pegaso::quoted(o.out));
-  checkOutputFolder(out.parent_path().empty() ? "." : out.parent_path(), "--out");
-  const SceneCalibration c = calibrateScene(s, samples, seed);
+  io::checkOutputFolder(out.parent_path().empty() ? "." : out.parent_path(), "--out");
+  const physics::SceneCalibration c = physics::calibrateScene(s, samples, seed);
   // Everything is computed before the file is written, atomically.
-  writeFileAtomic(out, dumpSensorModelYaml(c.model, fileComment(s, samples, seed)));
+  io::writeFileAtomic(out, dumpSensorModelYaml(c.model, fileComment(s, samples, seed)));
   std::cout << (o.json ? toJson(c, o.out, samples).dump() + "\n" : toText(c, o.out, samples))
             << std::flush;
   return kOk;

@@ -47,7 +47,8 @@ std::optional<std::string> writeReport(const std::filesystem::path& dir,
   std::error_code ec;
   std::filesystem::remove(dir / "report.html", ec);
   try {
-    writeFileAtomic(dir / "report.html", report::mcReportHtml(j, gates, drawMcPlots(j)));
+    io::writeFileAtomic(dir / "report.html",
+                        report::mcReportHtml(j, gates, report::drawMcPlots(j)));
     return {};
   } catch (const std::exception& e) {
     return (dir / "report.html").string() + " not written: " + e.what() +
@@ -88,7 +89,7 @@ std::vector<mc::Gate> GateOptions::gates() const {
 int finishMc(const std::filesystem::path& dir, const mc::Summary& summary, const mc::McParams& p,
              const mc::Timing& timing, bool json, const std::vector<mc::Gate>& gates) {
   const nlohmann::ordered_json j = summary.toJson(p, timing);
-  writeFileAtomic(dir / "summary.json", j.dump(2) + "\n");
+  io::writeFileAtomic(dir / "summary.json", j.dump(2) + "\n");
   const std::optional<std::string> unplotted = writeReport(dir, j, gates);
   std::cout << (json ? j.dump() + "\n" : summaryText(dir, j, !unplotted)) << std::flush;
   const std::vector<std::string> failed = mc::failedGates(summary, gates);

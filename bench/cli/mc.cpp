@@ -97,13 +97,13 @@ int mc(const McOptions& o) {
   const int64_t jobs = o.jobs ? countOption(*o.jobs, "--jobs", kMaxJobs) : defaultJobs();
   const std::vector<mc::Gate> gates = o.gates.gates();
   const fs::path out = o.out.empty() ? fs::path("out") / s.name / "mc" : fs::path(o.out);
-  checkOutputFolder(out, o.out.empty() ? "the output folder" : "--out");
+  io::checkOutputFolder(out, o.out.empty() ? "the output folder" : "--out");
   mc::checkFolder(out, p, o.resume);
-  const mc::WorldFactory factory = worldFactory(s, o.world);
+  const mc::WorldFactory factory = physics::worldFactory(s, o.world);
   std::vector<std::unique_ptr<mc::Trial>> trials;
   for (int64_t t = 0; t < jobs; ++t) trials.push_back(std::make_unique<mc::Trial>(s, factory));
 
-  writeFileAtomic(out / "mc.json", mc::toJson(p).dump(2) + "\n");
+  io::writeFileAtomic(out / "mc.json", mc::toJson(p).dump(2) + "\n");
   fs::remove(out / "summary.json");  // written again last: its presence says complete
   fs::remove(out / "report.html");   // and its page after it
   Recorder rec;

@@ -30,7 +30,7 @@ struct MergeOptions {
 int merge(const MergeOptions& o) {
   const std::vector<mc::Gate> gates = o.gates.gates();
   const fs::path out(o.out);
-  checkOutputFolder(out, "OUT");
+  io::checkOutputFolder(out, "OUT");
   if (fs::exists(out / "runs.jsonl"))
     throw InputError((out / "runs.jsonl").string() +
                      ": OUT already holds the runs of a Monte Carlo; choose another folder");
@@ -38,8 +38,8 @@ int merge(const MergeOptions& o) {
   const mc::Merged m = mc::mergeShards(dirs);
   std::string lines;
   for (const std::string& line : m.runs.lines) lines += line + "\n";
-  writeFileAtomic(out / "mc.json", mc::toJson(m.params).dump(2) + "\n");
-  writeFileAtomic(out / "runs.jsonl", lines);
+  io::writeFileAtomic(out / "mc.json", mc::toJson(m.params).dump(2) + "\n");
+  io::writeFileAtomic(out / "runs.jsonl", lines);
   return finishMc(out, m.summary, m.params, m.timing, o.json, gates);
 }
 

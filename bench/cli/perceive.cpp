@@ -139,13 +139,13 @@ void addPerceive(CLI::App& app, Runner* selected) {
     *selected = [opts] {
       ScenarioFile s = loadScenario(opts->scenario);
       const uint64_t seed = seedOr(opts->seed, s.seed);
-      if (!opts->out.empty()) checkOutputFolder(opts->out, "--out");
+      if (!opts->out.empty()) io::checkOutputFolder(opts->out, "--out");
       sim::World world(s, s.sim, s.vision, seed);
       world.settle();
       sim::Renderer renderer(world.model());
       std::mt19937_64 rng(seed);
-      const std::vector<vision::View> views = renderViews(renderer, world, s, &rng);
-      const vision::Perceiver perceiver(visionScene(s, world));
+      const std::vector<vision::View> views = physics::renderViews(renderer, world, s, &rng);
+      const vision::Perceiver perceiver(physics::visionScene(s, world));
       const Domain& d = world.domain();
       const State belief = State::initial(d, s);
       const vision::Perception p = perceiver.perceive(views, &belief);
@@ -155,8 +155,8 @@ void addPerceive(CLI::App& app, Runner* selected) {
       if (!opts->out.empty()) {
         cv::Mat rgb;
         cv::cvtColor(vision::annotate(views, p, perceiver.spec()), rgb, cv::COLOR_BGR2RGB);
-        writeFileAtomic(std::filesystem::path(opts->out) / "perceive.png",
-                        encodePng(rgb.cols, rgb.rows, rgb.ptr<uint8_t>()));
+        io::writeFileAtomic(std::filesystem::path(opts->out) / "perceive.png",
+                            io::encodePng(rgb.cols, rgb.rows, rgb.ptr<uint8_t>()));
       }
       std::cout << text << std::flush;
       return kOk;

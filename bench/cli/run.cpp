@@ -44,9 +44,10 @@ struct RunOptions {
 };
 
 // The physics world's last observation, as files to write and their paths.
-std::vector<report::CameraFrames> takeFrames(const PhysicsWorld& p, int task, Files& files) {
+std::vector<report::CameraFrames> takeFrames(const physics::PhysicsWorld& p, int task,
+                                             Files& files) {
   std::vector<report::CameraFrames> frames;
-  for (const CameraImages& c : p.lastImages()) {
+  for (const physics::CameraImages& c : p.lastImages()) {
     // "01", "02", ...: the task's number, as exec numbers its actions.
     const std::string stem = "frames/" + padded(task + 1, 2) + "_" + c.camera;
     frames.push_back({c.camera, stem + ".png", stem + "_vision.png"});
@@ -87,20 +88,20 @@ int run(const RunOptions& o) {
   const ScenarioFile s = loadScenario(o.scenario);
   const uint64_t seed = seedOr(o.seed, s.seed);
   const fs::path out = o.out.empty() ? fs::path("out") / s.name : fs::path(o.out);
-  checkOutputFolder(out, o.out.empty() ? "the output folder" : "--out");
-  const loop::ClosedLoop loop(s, worldFactory(s, o.world));
-  const controller::Monitor monitor = loop.monitor();
+  io::checkOutputFolder(out, o.out.empty() ? "the output folder" : "--out");
+  const loop::ClosedLoop loop(s, physics::worldFactory(s, o.world));
+  const monitor::Monitor monitor = loop.monitor();
 
   // Everything is computed before anything is written: no partial output.
   report::RunRecord rec;
   rec.world = o.world;
   rec.seed = seed;
   rec.initial = loop.initial;
-  const std::unique_ptr<controller::World> world = loop.world(seed);
-  const auto* physics = dynamic_cast<const PhysicsWorld*>(world.get());
+  const std::unique_ptr<monitor::World> world = loop.world(seed);
+  const auto* physics = dynamic_cast<const physics::PhysicsWorld*>(world.get());
   rec.start = world->truth();
   Files files;
-  rec.result = monitor.run(*world, rec.initial, [&](const controller::TaskRecord& t) {
+  rec.result = monitor.run(*world, rec.initial, [&](const monitor::TaskRecord& t) {
     report::TaskTruth after{world->truth(), {}};
     if (physics) after.frames = takeFrames(*physics, t.index, files);
     rec.after.push_back(std::move(after));
@@ -111,8 +112,8 @@ int run(const RunOptions& o) {
   files.emplace_back("report.html", report::reportHtml(report));
 
   // report.json last: its presence says the run's output is complete.
-  for (const auto& [path, bytes] : files) writeFileAtomic(out / path, bytes);
-  writeFileAtomic(out / "report.json", report.dump(2) + "\n");
+  for (const auto& [path, bytes] : files) io::writeFileAtomic(out / path, bytes);
+  io::writeFileAtomic(out / "report.json", report.dump(2) + "\n");
   std::cout << (o.json ? report.dump() + "\n" : summaryText(report, out / "report.html"))
             << std::flush;
   return kOk;

@@ -55,10 +55,10 @@ struct SweepOptions {
 // Everything a sweep needs, checked before anything is computed.
 struct Plan {
   ScenarioFile s;
-  std::vector<sweep::Condition> conditions;
+  std::vector<report::Condition> conditions;
   int64_t runs = 0, samples = 0, jobs = 1;
   uint64_t seed = 0;
-  sweep::Looks looks;
+  report::Looks looks;
   std::string world;
   fs::path out;
 };
@@ -71,13 +71,13 @@ Plan plan(const SweepOptions& o) {
   p.jobs = o.jobs ? countOption(*o.jobs, "--jobs", kMaxJobs)
                   : std::max(1u, std::thread::hardware_concurrency());
   p.seed = seedOr(o.seed, p.s.seed);
-  p.conditions = sweep::conditions(sweep::parseSigmas(o.depth, "--depth", kMaxSigma),
-                                   sweep::parseSigmas(o.rgb, "--rgb", kMaxSigma));
+  p.conditions = report::conditions(report::parseSigmas(o.depth, "--depth", kMaxSigma),
+                                    report::parseSigmas(o.rgb, "--rgb", kMaxSigma));
   p.looks = {o.look_again_below, o.max_looks};
   p.world = o.world;
   checkOneLine(o.out, "--out");
   p.out = o.out;
-  checkOutputFolder(p.out, "--out");
+  io::checkOutputFolder(p.out, "--out");
   if (fs::exists(p.out) && !fs::is_empty(p.out))
     throw InputError("--out: " + pegaso::quoted(o.out) +
                      " is not empty (a sweep never overwrites)");
@@ -87,10 +87,10 @@ Plan plan(const SweepOptions& o) {
 // One MC of the plan's runs on scenario `s` into `dir`; its summary.json.
 Json runMode(const ScenarioFile& s, const Plan& p, const fs::path& dir) {
   const mc::McParams params{s.name, s.file, mc::contentHash(s), p.seed, p.runs, p.world, {}};
-  const mc::WorldFactory factory = worldFactory(s, p.world);
+  const mc::WorldFactory factory = physics::worldFactory(s, p.world);
   std::vector<std::unique_ptr<mc::Trial>> trials;
   for (int64_t t = 0; t < p.jobs; ++t) trials.push_back(std::make_unique<mc::Trial>(s, factory));
-  writeFileAtomic(dir / "mc.json", mc::toJson(params).dump(2) + "\n");
+  io::writeFileAtomic(dir / "mc.json", mc::toJson(params).dump(2) + "\n");
   mc::Summary summary;
   mc::RunsAppender runs(dir / "runs.jsonl");
   const auto t0 = Clock::now();
@@ -104,26 +104,26 @@ Json runMode(const ScenarioFile& s, const Plan& p, const fs::path& dir) {
   timing.runs_per_second = timing.wall_seconds > 0 ? p.runs / timing.wall_seconds : 0;
   timing.jobs = static_cast<int>(p.jobs);
   const Json j = summary.toJson(params, timing);
-  writeFileAtomic(dir / "summary.json", j.dump(2) + "\n");
+  io::writeFileAtomic(dir / "summary.json", j.dump(2) + "\n");
   return j;
 }
 
 // A condition: its sensor model calibrated and written, its three MCs run.
-Json runCondition(const Plan& p, const sweep::Condition& c) {
-  ScenarioFile noisy = sweep::conditioned(p.s, c, "zero_one", SensorModel::exact(), p.looks);
-  const SensorModel model = calibrateScene(noisy, p.samples, p.seed).model;
+Json runCondition(const Plan& p, const report::Condition& c) {
+  ScenarioFile noisy = report::conditioned(p.s, c, "zero_one", SensorModel::exact(), p.looks);
+  const SensorModel model = physics::calibrateScene(noisy, p.samples, p.seed).model;
   const std::string sensor = "sensors/" + c.name() + ".yaml";
-  writeFileAtomic(p.out / sensor,
-                  dumpSensorModelYaml(model, sweep::sensorFileComment(noisy, p.samples, p.seed)));
+  io::writeFileAtomic(p.out / sensor, dumpSensorModelYaml(model, report::sensorFileComment(
+                                                                     noisy, p.samples, p.seed)));
   Json j{{"name", c.name()},
          {"rgb_sigma", c.rgb},
          {"depth_sigma", c.depth},
          {"sensor_model", sensor},
          {"modes", Json::object()}};
-  for (const char* mode : sweep::kModes) {
-    const ScenarioFile s = sweep::conditioned(p.s, c, mode, model, p.looks);
+  for (const char* mode : report::kModes) {
+    const ScenarioFile s = report::conditioned(p.s, c, mode, model, p.looks);
     const Json summary = runMode(s, p, p.out / c.name() / mode);
-    j["modes"][mode] = sweep::modeRow(summary);
+    j["modes"][mode] = report::modeRow(summary);
     std::cerr << "pegaso sweep: " << c.name() << " " << mode << ": state accuracy "
               << mc::toText(mc::intervalFromJson(summary["state_accuracy"])) << "\n";
   }
@@ -145,14 +145,14 @@ int runSweep(const SweepOptions& o) {
   const Plan p = plan(o);
   const auto t0 = Clock::now();
   Json j{{"sweep", header(p)}, {"conditions", Json::array()}};
-  for (const sweep::Condition& c : p.conditions) j["conditions"].push_back(runCondition(p, c));
+  for (const report::Condition& c : p.conditions) j["conditions"].push_back(runCondition(p, c));
   j["timing"] = {{"wall_seconds", secondsSince(t0)}, {"jobs", p.jobs}};
-  const std::string table = sweep::markdownTable(j);
-  writeFileAtomic(p.out / "sweep.json", j.dump(2) + "\n");
-  writeFileAtomic(p.out / "sweep.md", table);
+  const std::string table = report::markdownTable(j);
+  io::writeFileAtomic(p.out / "sweep.json", j.dump(2) + "\n");
+  io::writeFileAtomic(p.out / "sweep.md", table);
   std::cout << (o.json ? j.dump() + "\n" : table) << std::flush;
   try {
-    writeFileAtomic(p.out / "report.html", report::sweepReportHtml(j));
+    io::writeFileAtomic(p.out / "report.html", report::sweepReportHtml(j));
   } catch (const std::exception& e) {
     std::cerr << "pegaso: error: " << (p.out / "report.html").string()
               << " not written: " << e.what() << "; sweep.json and sweep.md are complete\n";

@@ -21,7 +21,7 @@ struct TasksOptions {
   bool json = false;
 };
 
-nlohmann::json toJson(const Domain& d, const TaskChoice& c) {
+nlohmann::json toJson(const Domain& d, const golog::TaskChoice& c) {
   nlohmann::json instances = nlohmann::json::array();
   for (const auto& i : c.instances) {
     nlohmann::json trace = nlohmann::json::array();
@@ -32,7 +32,7 @@ nlohmann::json toJson(const Domain& d, const TaskChoice& c) {
                          {"progress", i.progress},
                          {"safe", i.safe}});
   }
-  const TaskInstance* best = c.chosen();
+  const golog::TaskInstance* best = c.chosen();
   return {{"goal_reached", c.goal_reached},
           {"instances", instances},
           {"chosen", best ? nlohmann::json(best - c.instances.data()) : nlohmann::json(nullptr)},
@@ -41,7 +41,7 @@ nlohmann::json toJson(const Domain& d, const TaskChoice& c) {
 }
 
 std::string toText(const Domain& d, const ScenarioFile& s, const golog::Goal& goal,
-                   const TaskChoice& c) {
+                   const golog::TaskChoice& c) {
   std::ostringstream out;
   out << s.name << ": goal " << goal.text(d) << "\n";
   if (c.goal_reached) {
@@ -80,8 +80,8 @@ void addTasks(CLI::App& app, Runner* selected) {
       golog::Library lib = golog::loadLibrary(s.tasks_path, d);
       golog::Goal goal = golog::Goal::fromScenario(d, s);
       FailureModel model = FailureModel::fromSpec(d, s.model);
-      TaskChoice c = chooseTask(lib, goal, model, Belief::known(State::initial(d, s)),
-                                TaskChoiceSettings::fromSpec(s.controller));
+      golog::TaskChoice c = chooseTask(lib, goal, model, Belief::known(State::initial(d, s)),
+                                       golog::TaskChoiceSettings::fromSpec(s.controller));
       // Everything is computed before anything is printed: no partial output.
       std::string text = opts->json ? toJson(d, c).dump() + "\n" : toText(d, s, goal, c);
       std::cout << text << std::flush;

@@ -15,7 +15,7 @@
 
 extern char** environ;
 
-namespace pegaso {
+namespace pegaso::io {
 namespace {
 
 namespace fs = std::filesystem;
@@ -133,4 +133,4 @@ ChildStatus runChild(const ChildRun& run) {
   return await(pid, run.timeout);
 }
 
-}  // namespace pegaso
+}  // namespace pegaso::io

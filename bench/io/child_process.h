@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace pegaso {
+namespace pegaso::io {
 
 // The first executable regular file named `program` in the folders of
 // PATH (an empty entry is the current folder), as an absolute path; none
@@ -41,4 +41,4 @@ struct ChildStatus {
 // or no process can be made.
 ChildStatus runChild(const ChildRun& run);
 
-}  // namespace pegaso
+}  // namespace pegaso::io

@@ -11,7 +11,7 @@
 
 #include "reasoning/error.h"
 
-namespace pegaso {
+namespace pegaso::io {
 
 void writeFileAtomic(const std::filesystem::path& path, const std::string& content) {
   std::error_code made;
@@ -79,4 +79,4 @@ std::string encodePng(int width, int height, const uint8_t* rgb) {
   return std::string(static_cast<const char*>(png.get()), size);
 }
 
-}  // namespace pegaso
+}  // namespace pegaso::io

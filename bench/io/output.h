@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-namespace pegaso {
+namespace pegaso::io {
 
 // Writes `content` to `path` through `path.tmp` and a rename; creates the
 // parent folders. Throws std::runtime_error naming the path on failure.
@@ -22,4 +22,4 @@ void checkOutputFolder(const std::filesystem::path& dir, const std::string& what
 // as PNG bytes. Throws std::runtime_error if it cannot be encoded.
 std::string encodePng(int width, int height, const uint8_t* rgb);
 
-}  // namespace pegaso
+}  // namespace pegaso::io

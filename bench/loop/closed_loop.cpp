@@ -8,15 +8,14 @@
 namespace pegaso::loop {
 
 WorldFactory modelWorlds(const ScenarioFile& s) {
-  return [&s](const Domain& d, uint64_t seed) -> std::unique_ptr<controller::World> {
-    return std::make_unique<controller::ModelWorld>(d, FailureModel::fromSpec(d, s.injected()),
-                                                    State::initial(d, s), seed);
+  return [&s](const Domain& d, uint64_t seed) -> std::unique_ptr<monitor::World> {
+    return std::make_unique<monitor::ModelWorld>(d, FailureModel::fromSpec(d, s.injected()),
+                                                 State::initial(d, s), seed);
   };
 }
 
-controller::MonitorSettings monitorSettings(const ScenarioFile& s) {
-  controller::MonitorSettings settings =
-      controller::MonitorSettings::fromSpec(s.controller, s.model);
+monitor::MonitorSettings monitorSettings(const ScenarioFile& s) {
+  monitor::MonitorSettings settings = monitor::MonitorSettings::fromSpec(s.controller, s.model);
   settings.sensor = s.vision.sensor_model;
   return settings;
 }
@@ -33,13 +32,12 @@ ClosedLoop::ClosedLoop(const ScenarioFile& scenario, WorldFactory worlds)
       settings(monitorSettings(s)),
       worlds_(std::move(worlds)) {}
 
-controller::Monitor ClosedLoop::monitor() const {
-  return controller::Monitor(d, lib, goal, model, settings);
+monitor::Monitor ClosedLoop::monitor() const {
+  return monitor::Monitor(d, lib, goal, model, settings);
 }
 
-controller::RunResult ClosedLoop::run(
-    controller::World& w,
-    const std::function<void(const controller::TaskRecord&)>& after_task) const {
+monitor::RunResult ClosedLoop::run(
+    monitor::World& w, const std::function<void(const monitor::TaskRecord&)>& after_task) const {
   return monitor().run(w, initial, after_task);
 }
 

@@ -23,8 +23,7 @@ namespace pegaso::loop {
 
 // Builds the world of one run for the loop's domain and a seed; called from
 // several threads at once (each with its own loop) by the Monte Carlo.
-using WorldFactory =
-    std::function<std::unique_ptr<controller::World>(const Domain& d, uint64_t seed)>;
+using WorldFactory = std::function<std::unique_ptr<monitor::World>(const Domain& d, uint64_t seed)>;
 
 // The model world (controller/monitor/model_world.h) of scenario `s`, which
 // must outlive the factory: the scenario's injection model from its initial
@@ -34,7 +33,7 @@ WorldFactory modelWorlds(const ScenarioFile& s);
 // The monitor's settings of scenario `s`: its controller block and diagnosis
 // preference, and vision.sensor_model's likelihoods (exact when it gives
 // none) with the look settings.
-controller::MonitorSettings monitorSettings(const ScenarioFile& s);
+monitor::MonitorSettings monitorSettings(const ScenarioFile& s);
 
 class ClosedLoop {
  public:
@@ -45,16 +44,16 @@ class ClosedLoop {
   ClosedLoop& operator=(const ClosedLoop&) = delete;
 
   // The world of a run with seed `seed`; throws what the factory throws.
-  std::unique_ptr<controller::World> world(uint64_t seed) const { return worlds_(d, seed); }
+  std::unique_ptr<monitor::World> world(uint64_t seed) const { return worlds_(d, seed); }
 
   // A monitor over this loop with `settings` as they are now; it borrows
   // the loop's library, goal and model.
-  controller::Monitor monitor() const;
+  monitor::Monitor monitor() const;
 
   // A fresh monitor's run over `w` from the scenario's initial state.
-  controller::RunResult run(
-      controller::World& w,
-      const std::function<void(const controller::TaskRecord&)>& after_task = {}) const;
+  monitor::RunResult run(
+      monitor::World& w,
+      const std::function<void(const monitor::TaskRecord&)>& after_task = {}) const;
 
   const ScenarioFile& s;
   const Domain d;
@@ -65,7 +64,7 @@ class ClosedLoop {
   const bool injects_model;      // the injection model is the believed one
   const State initial;
   // monitorSettings(s); a test may change them before monitor() or run().
-  controller::MonitorSettings settings;
+  monitor::MonitorSettings settings;
 
  private:
   WorldFactory worlds_;

@@ -54,7 +54,7 @@ using Tallies = std::array<Tally, kKinds>;
 // Seconds of one run: the world's stages and the monitor's reasoning
 // (controller/monitor/truth.h), and the wall-clock time of the whole run
 // (building the world included).
-struct RunSeconds : controller::StageSeconds {
+struct RunSeconds : monitor::StageSeconds {
   double total = 0;
   using StageSeconds::operator+=;
   RunSeconds& operator+=(const RunSeconds& o);

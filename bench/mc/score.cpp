@@ -4,8 +4,8 @@
 
 namespace pegaso::mc {
 
-TaskScore scoreTask(const controller::TaskRecord& t, const controller::Truth& before,
-                    const controller::Truth& now) {
+TaskScore scoreTask(const monitor::TaskRecord& t, const monitor::Truth& before,
+                    const monitor::Truth& now) {
   TaskScore s;
   s.truth = stepsFrom(now.history, before.history.size());
   s.history_correct = t.diagnosis.consistent && t.diagnosis.best.event == s.truth;

@@ -17,7 +17,7 @@ struct TaskScore {
 };
 
 // Task `t`, between the world's truths `before` and `now` (after it).
-TaskScore scoreTask(const controller::TaskRecord& t, const controller::Truth& before,
-                    const controller::Truth& now);
+TaskScore scoreTask(const monitor::TaskRecord& t, const monitor::Truth& before,
+                    const monitor::Truth& now);
 
 }  // namespace pegaso::mc

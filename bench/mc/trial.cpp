@@ -12,15 +12,15 @@
 namespace pegaso::mc {
 namespace {
 
-using controller::Truth;
+using monitor::Truth;
 
 void addTallies(Tallies& to, const Tallies& from) {
   for (int k = 0; k < kKinds; ++k) to[k] += from[k];
 }
 
 // The world's stages between two truths.
-void addStages(RunSeconds& to, const controller::StageSeconds& now,
-               const controller::StageSeconds& before) {
+void addStages(RunSeconds& to, const monitor::StageSeconds& now,
+               const monitor::StageSeconds& before) {
   to += now - before;
 }
 
@@ -29,7 +29,7 @@ void addStages(RunSeconds& to, const controller::StageSeconds& now,
 Trial::Trial(const ScenarioFile& s, WorldFactory factory)
     : loop_(s, std::move(factory)), monitor_(loop_.monitor()) {}
 
-std::pair<double, double> Trial::optimal(const controller::TaskRecord& t) const {
+std::pair<double, double> Trial::optimal(const monitor::TaskRecord& t) const {
   const Belief belief = Belief::known(t.believed_before);
   const double optimal = optimalHistoryAccuracy(loop_.d, loop_.model, belief, t.chosen.trace);
   // What a diagnoser that knew the true model would get: the injection
@@ -39,8 +39,7 @@ std::pair<double, double> Trial::optimal(const controller::TaskRecord& t) const 
                        : optimalHistoryAccuracy(loop_.d, loop_.injection, belief, t.chosen.trace)};
 }
 
-TaskResult Trial::score(const controller::TaskRecord& t, const Truth& before,
-                        const Truth& now) const {
+TaskResult Trial::score(const monitor::TaskRecord& t, const Truth& before, const Truth& now) const {
   const TaskScore scored = scoreTask(t, before, now);
   TaskResult r;
   r.task = t.chosen.task;
@@ -53,17 +52,17 @@ TaskResult Trial::score(const controller::TaskRecord& t, const Truth& before,
   std::tie(r.optimal, r.optimal_true) =
       *optimal_.get(PlanKey{t.believed_before, t.chosen.trace, {}}, [&] { return optimal(t); });
   r.mismatches = static_cast<int>(now.mismatches.size() - before.mismatches.size());
-  if (controller::lookedAgain(t)) r.looks = static_cast<int>(t.looks.size());
+  if (monitor::lookedAgain(t)) r.looks = static_cast<int>(t.looks.size());
   return r;
 }
 
 // The closed loop of one run into r; throws what the world or monitor throws.
 void Trial::runLoop(RunRecord& r, uint64_t seed) const {
-  const std::unique_ptr<controller::World> world = loop_.world(seed);
+  const std::unique_ptr<monitor::World> world = loop_.world(seed);
   const Truth start = world->truth();
   Truth before = start;
-  const controller::RunResult result =
-      monitor_.run(*world, loop_.initial, [&](const controller::TaskRecord& t) {
+  const monitor::RunResult result =
+      monitor_.run(*world, loop_.initial, [&](const monitor::TaskRecord& t) {
         Truth now = world->truth();
         r.tasks.push_back(score(t, before, now));
         // Kept should the run throw later; the normal end sets both in full.
@@ -77,10 +76,10 @@ void Trial::runLoop(RunRecord& r, uint64_t seed) const {
   // A fault ends a task midway: its steps so far follow the last whole task's.
   addTallies(r.injected, tallyInjected(loop_.d, loop_.injection, before.state,
                                        stepsFrom(final.history, before.history.size())));
-  r.goal_reached = result.stop == controller::StopReason::kGoal;
+  r.goal_reached = result.stop == monitor::StopReason::kGoal;
   r.goal_true = loop_.goal.holds(final.state);
-  r.stop_reason = controller::stopReasonName(result.stop);
-  if (result.stop == controller::StopReason::kSimFault) r.sim_fault = result.fault;
+  r.stop_reason = monitor::stopReasonName(result.stop);
+  if (result.stop == monitor::StopReason::kSimFault) r.sim_fault = result.fault;
   r.mismatches = static_cast<int>(final.mismatches.size() - start.mismatches.size());
   r.seconds.reasoning = result.reasoning_seconds;  // the tasks' and the last choice's
   addStages(r.seconds, final.seconds, start.seconds);
@@ -95,7 +94,7 @@ RunRecord Trial::run(int64_t index, uint64_t seed) const {
     runLoop(r, seed);
   } catch (const std::exception& e) {
     r.goal_reached = r.goal_true = false;
-    r.stop_reason = controller::stopReasonName(controller::StopReason::kSimFault);
+    r.stop_reason = monitor::stopReasonName(monitor::StopReason::kSimFault);
     r.sim_fault = e.what();
   }
   r.seconds.total = secondsSince(t0);

@@ -36,15 +36,15 @@ class Trial {
   const Domain& domain() const { return loop_.d; }
 
  private:
-  TaskResult score(const controller::TaskRecord& t, const controller::Truth& before,
-                   const controller::Truth& now) const;
+  TaskResult score(const monitor::TaskRecord& t, const monitor::Truth& before,
+                   const monitor::Truth& now) const;
   void runLoop(RunRecord& r, uint64_t seed) const;
   // The optimal history accuracies of t's trace from its believed state,
   // under the believed and the injection model.
-  std::pair<double, double> optimal(const controller::TaskRecord& t) const;
+  std::pair<double, double> optimal(const monitor::TaskRecord& t) const;
 
   loop::ClosedLoop loop_;
-  controller::Monitor monitor_;
+  monitor::Monitor monitor_;
   // optimal() by believed state and trace: runs meet the same ones again
   // and again (reasoning/memo.h).
   mutable Memo<PlanKey, std::pair<double, double>, PlanKeyHash> optimal_{4096};

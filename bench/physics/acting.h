@@ -19,7 +19,7 @@
 #include "sim/executor.h"
 #include "sim/world.h"
 
-namespace pegaso {
+namespace pegaso::physics {
 
 // The watch: a payload whose centre moved more than kWatchDistance (m), or
 // that turned more than kWatchAngle (rad), during an action whose outcome
@@ -62,9 +62,9 @@ class Actor {
   ActionReport realise(const Action& a, const Outcome& o);
 
   const Event& history() const { return injector_.history(); }
-  const std::vector<controller::Mismatch>& mismatches() const { return mismatches_; }
+  const std::vector<monitor::Mismatch>& mismatches() const { return mismatches_; }
   const State& initial() const { return initial_; }
-  controller::Planner& planner() { return planner_; }
+  planner::Planner& planner() { return planner_; }
   sim::World& world() { return world_; }
 
  private:
@@ -76,12 +76,12 @@ class Actor {
 
   sim::World& world_;
   Domain domain_;
-  controller::Planner planner_;
+  planner::Planner planner_;
   FailureInjector injector_;
   std::mt19937_64 rng_;  // the realisation's own stream
   uint64_t seed_;
   State initial_;
-  std::vector<controller::Mismatch> mismatches_;
+  std::vector<monitor::Mismatch> mismatches_;
 };
 
-}  // namespace pegaso
+}  // namespace pegaso::physics

@@ -8,7 +8,7 @@
 #include "reasoning/failure_model.h"
 #include "reasoning/state.h"
 
-namespace pegaso {
+namespace pegaso::physics {
 
 // One executed action: what was injected, what it cost, and the truth check.
 struct ActionReport {
@@ -27,4 +27,4 @@ struct ActionReport {
   std::vector<int> moved;
   bool mismatch() const { return !(expected == physical) || !moved.empty(); }
 };
-}  // namespace pegaso
+}  // namespace pegaso::physics

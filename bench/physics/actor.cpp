@@ -5,7 +5,7 @@
 #include "reasoning/clock.h"
 #include "sim/realise.h"
 
-namespace pegaso {
+namespace pegaso::physics {
 
 namespace {
 
@@ -20,7 +20,7 @@ Actor::Actor(const Scenario& s, sim::World& w, uint64_t seed)
 Actor::Actor(const Scenario& s, sim::World& w, uint64_t seed, FailureModel injected)
     : world_(w),
       domain_(Domain::fromScenario(s)),
-      planner_(w.model(), s, controller::plannerOptionsFor(w)),
+      planner_(w.model(), s, planner::plannerOptionsFor(w)),
       injector_(domain_, std::move(injected), seed),
       rng_(seed ^ 0x9e3779b97f4a7c15ull),
       seed_(seed),
@@ -42,7 +42,7 @@ void Actor::track(const std::vector<sim::ArmMotion>& motions, ActionReport& r) {
 
 void Actor::goLost(const State& now, ActionReport& r) {
   auto t0 = Clock::now();
-  auto path = planner_.findLostPath(now, controller::planningScene(world_), kLostMargin, rng_);
+  auto path = planner_.findLostPath(now, planner::planningScene(world_), kLostMargin, rng_);
   r.planner_seconds += secondsSince(t0);
   if (!path) {
     r.planned = false;
@@ -61,7 +61,7 @@ ActionReport Actor::run(const Action& a, const Outcome& o, const State& before) 
   // The control action: done, or stopped short and undone; a forced failure does nothing.
   if (!o.forced) {
     auto tp = Clock::now();
-    auto path = planner_.findPath(a, before, controller::planningScene(world_));
+    auto path = planner_.findPath(a, before, planner::planningScene(world_));
     r.planner_seconds += secondsSince(tp);
     if (!path) {
       r.planned = false;
@@ -71,9 +71,9 @@ ActionReport Actor::run(const Action& a, const Outcome& o, const State& before) 
       // A failed grasp goes down and up without engaging; goTo and moveTo
       // turn back somewhere along their way.
       const double fraction = a.type == ActionType::kGrasp ? 1.0 : 0.3 + 0.4 * uniform01(rng_);
-      track({controller::stopShortAndReturn(path->motions.front(), fraction,
-                                            planner_.options().timing)},
-            r);
+      track(
+          {planner::stopShortAndReturn(path->motions.front(), fraction, planner_.options().timing)},
+          r);
     }
   }
   // Nature's action.
@@ -103,4 +103,4 @@ ActionReport Actor::run(const Action& a, const Outcome& o, const State& before) 
   return r;
 }
 
-}  // namespace pegaso
+}  // namespace pegaso::physics

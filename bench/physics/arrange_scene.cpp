@@ -7,15 +7,15 @@
 #include "sim/arrange.h"
 #include "sim/realise_ground.h"
 
-namespace pegaso {
+namespace pegaso::physics {
 
 std::vector<double> armConfigurationFor(sim::World& w, const Scenario& s, const Towers& t,
                                         uint64_t seed) {
   const Domain& d = w.domain();
   const State state = State::fromTowers(d, t);
-  controller::PlannerOptions options = controller::plannerOptionsFor(w);
-  controller::Planner planner(w.model(), s, options);
-  controller::PlanningScene scene = controller::planningScene(w);
+  planner::PlannerOptions options = planner::plannerOptionsFor(w);
+  planner::Planner planner(w.model(), s, options);
+  planner::PlanningScene scene = planner::planningScene(w);
   const Eigen::VectorXd home = planner.home();
   planner.arm().writeArm(home, scene.qpos.data());
   const PlaceId ee = state.ee();
@@ -39,7 +39,7 @@ std::vector<double> armConfigurationFor(sim::World& w, const Scenario& s, const 
     sim::PayloadExtent e = w.payloadExtent(held);
     double above = ee == held ? options.places.lift : options.places.at_above + 0.05;
     Eigen::Vector3d tip(e.centre[0], e.centre[1], e.top + sim::kHeldGap + above);
-    auto q = planner.solveIk({tip, controller::toolDownRotation(planner.naturalYaw(tip))}, home);
+    auto q = planner.solveIk({tip, planner::toolDownRotation(planner.naturalYaw(tip))}, home);
     if (!q) throw fail();
     return toStd(*q);
   }
@@ -55,4 +55,4 @@ void arrangeScene(sim::World& w, const Scenario& s, const Towers& t, uint64_t se
   sim::arrange(w, t, armConfigurationFor(w, s, t, seed), seed);
 }
 
-}  // namespace pegaso
+}  // namespace pegaso::physics

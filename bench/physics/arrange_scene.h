@@ -9,7 +9,7 @@
 #include "reasoning/state.h"
 #include "sim/world.h"
 
-namespace pegaso {
+namespace pegaso::physics {
 
 // The arm configuration (j1..j7) that puts the end effector at t.ee in `w`,
 // whose payloads sim::placePayloads has already put where `t` says: the
@@ -24,4 +24,4 @@ std::vector<double> armConfigurationFor(sim::World& w, const Scenario& s, const 
 // state of the scenario.
 void arrangeScene(sim::World& w, const Scenario& s, const Towers& t, uint64_t seed);
 
-}  // namespace pegaso
+}  // namespace pegaso::physics

@@ -12,7 +12,7 @@
 #include "sim/world.h"
 #include "vision/perceiver.h"
 
-namespace pegaso {
+namespace pegaso::physics {
 namespace {
 
 // Draws that find no room or no arm pose are drawn again, this many times
@@ -51,4 +51,4 @@ SceneCalibration calibrateScene(const ScenarioFile& s, int64_t samples, uint64_t
   return c;
 }
 
-}  // namespace pegaso
+}  // namespace pegaso::physics

@@ -10,7 +10,7 @@
 #include "bench/physics/sensor_tally.h"
 #include "bench/scenario/scenario_file.h"
 
-namespace pegaso {
+namespace pegaso::physics {
 
 struct SceneCalibration {
   SensorModel model;
@@ -25,4 +25,4 @@ struct SceneCalibration {
 SceneCalibration calibrateScene(const ScenarioFile& s, int64_t samples, uint64_t seed,
                                 std::vector<double> bin_edges = kDefaultSensorBins);
 
-}  // namespace pegaso
+}  // namespace pegaso::physics

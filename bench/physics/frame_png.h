@@ -5,10 +5,10 @@
 
 #include "sim/frame.h"
 
-namespace pegaso {
+namespace pegaso::physics {
 
 // Throws std::runtime_error if the frame's pixels do not match its size or
 // cannot be encoded.
 std::string encodePng(const sim::Frame& f);
 
-}  // namespace pegaso
+}  // namespace pegaso::physics

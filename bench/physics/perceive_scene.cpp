@@ -8,7 +8,7 @@
 #include "sim/truth.h"
 #include "vision/noise.h"
 
-namespace pegaso {
+namespace pegaso::physics {
 
 vision::View toView(const sim::Frame& f) {
   vision::View v;
@@ -57,4 +57,4 @@ std::vector<vision::View> renderViews(sim::Renderer& r, sim::World& w, const Sce
   return views;
 }
 
-}  // namespace pegaso
+}  // namespace pegaso::physics

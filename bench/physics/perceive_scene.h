@@ -15,7 +15,7 @@
 #include "vision/camera.h"
 #include "vision/scene.h"
 
-namespace pegaso {
+namespace pegaso::physics {
 
 // The frame as a view: RGB to BGR, depth as CV_32F (copied).
 vision::View toView(const sim::Frame& f);
@@ -31,4 +31,4 @@ vision::SceneSpec visionScene(const Scenario& s, const sim::World& w);
 std::vector<vision::View> renderViews(sim::Renderer& r, sim::World& w, const ScenarioFile& s,
                                       std::mt19937_64* rng = nullptr);
 
-}  // namespace pegaso
+}  // namespace pegaso::physics

@@ -12,7 +12,7 @@
 #include "sim/mujoco_handles.h"
 #include "vision/annotate.h"
 
-namespace pegaso {
+namespace pegaso::physics {
 namespace {
 
 // The sensor noise's stream is derived from the run's seed, apart from the
@@ -35,7 +35,7 @@ sim::World settledWorld(const ScenarioFile& s, uint64_t seed, SetupSeconds& setu
 std::string pngOfBgr(const cv::Mat& bgr) {
   cv::Mat rgb;
   cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-  return encodePng(rgb.cols, rgb.rows, rgb.ptr<uint8_t>());
+  return io::encodePng(rgb.cols, rgb.rows, rgb.ptr<uint8_t>());
 }
 
 // The action executed `index`-th (from 0) in words, for a fault's message.
@@ -57,7 +57,7 @@ PhysicsWorld::Impl::Impl(const ScenarioFile& scenario, uint64_t run_seed)
 PhysicsWorld::PhysicsWorld(const ScenarioFile& s, uint64_t seed)
     : impl_(std::make_unique<Impl>(s, seed)) {
   if (impl_->world.unstable())
-    throw controller::WorldFault("physics diverged while the world settled");
+    throw monitor::WorldFault("physics diverged while the world settled");
 }
 
 PhysicsWorld::~PhysicsWorld() = default;
@@ -67,7 +67,7 @@ uint64_t PhysicsWorld::seed() const { return impl_->seed; }
 const Domain& PhysicsWorld::domain() const { return impl_->world.domain(); }
 const State& PhysicsWorld::trueInitial() const { return impl_->actor.initial(); }
 const std::vector<ActionReport>& PhysicsWorld::reports() const { return impl_->reports; }
-const std::vector<controller::Mismatch>& PhysicsWorld::mismatches() const {
+const std::vector<monitor::Mismatch>& PhysicsWorld::mismatches() const {
   return impl_->actor.mismatches();
 }
 const PhysicsWorldCounts& PhysicsWorld::counts() const { return impl_->counts; }
@@ -84,7 +84,7 @@ void PhysicsWorld::execute(const Action& a) {
   try {
     r = m.actor.execute(a);
   } catch (const sim::MujocoError& e) {
-    throw controller::WorldFault("MuJoCo failed during " + what + ": " + e.what());
+    throw monitor::WorldFault("MuJoCo failed during " + what + ": " + e.what());
   }
   const double wall = secondsSince(t0);
   // Physics: stepping, realising nature's action and reading the true state;
@@ -94,11 +94,11 @@ void PhysicsWorld::execute(const Action& a) {
   m.counts.physics_steps += r.physics_steps;
   ++m.counts.actions;
   m.reports.push_back(r);
-  if (m.world.unstable()) throw controller::WorldFault("physics diverged during " + what);
-  if (!r.planned) throw controller::WorldFault("no path for a motion of " + what);
+  if (m.world.unstable()) throw monitor::WorldFault("physics diverged during " + what);
+  if (!r.planned) throw monitor::WorldFault("no path for a motion of " + what);
 }
 
-controller::Observation PhysicsWorld::observe() {
+monitor::Observation PhysicsWorld::observe() {
   Impl& m = *impl_;
   LastObservation o;
   auto t0 = Clock::now();
@@ -110,14 +110,14 @@ controller::Observation PhysicsWorld::observe() {
   m.seconds.vision += secondsSince(t0);
   ++m.counts.observations;
   m.counts.frames += static_cast<int>(o.views.size());
-  controller::Observation out{o.perception.percepts, o.perception.state};
+  monitor::Observation out{o.perception.percepts, o.perception.state};
   m.last = std::move(o);
   return out;
 }
 
-controller::Truth PhysicsWorld::truth() const {
+monitor::Truth PhysicsWorld::truth() const {
   const Impl& m = *impl_;
-  controller::Truth t;
+  monitor::Truth t;
   t.history = m.actor.history();
   t.state = m.world.trueState();
   t.mismatches = m.actor.mismatches();
@@ -146,4 +146,4 @@ std::string PhysicsWorld::lastAnnotatedPng() const {
   return pngOfBgr(vision::annotate(m.last->views, m.last->perception, m.perceiver.spec()));
 }
 
-}  // namespace pegaso
+}  // namespace pegaso::physics

@@ -23,7 +23,7 @@
 #include "controller/monitor/world.h"
 #include "reasoning/percept.h"
 
-namespace pegaso {
+namespace pegaso::physics {
 
 // One camera's images of an observation, as PNG bytes: the frame vision was
 // given (noise included) and the same frame annotated with what vision made
@@ -48,25 +48,25 @@ struct SetupSeconds {
   double settle = 0;  // sim::kSettleSteps physics steps
 };
 
-class PhysicsWorld : public controller::World {
+class PhysicsWorld : public monitor::World {
  public:
   // Builds the world of `s` with ground payloads placed by `seed` and
   // settles it; the Actor injects `s.injected()` from `seed`. Throws
   // InputError when the ground payloads find no room, sim::MujocoError when
-  // the model does not compile or OSMesa cannot start, controller::WorldFault
+  // the model does not compile or OSMesa cannot start, monitor::WorldFault
   // when physics diverged while settling.
   PhysicsWorld(const ScenarioFile& s, uint64_t seed);
   ~PhysicsWorld() override;
   PhysicsWorld(const PhysicsWorld&) = delete;
   PhysicsWorld& operator=(const PhysicsWorld&) = delete;
 
-  // controller::World. execute throws controller::WorldFault naming the
+  // monitor::World. execute throws monitor::WorldFault naming the
   // action when physics diverged, MuJoCo reported an error, or a motion that
   // must exist found no path (ActionReport::planned false); the world is not
   // to be used after a fault.
   void execute(const Action& a) override;
-  controller::Observation observe() override;
-  controller::Truth truth() const override;
+  monitor::Observation observe() override;
+  monitor::Truth truth() const override;
 
   // Beyond the seam, for the bench's record.
   const ScenarioFile& scenario() const;
@@ -77,7 +77,7 @@ class PhysicsWorld : public controller::World {
   // Every executed action's report, in order.
   const std::vector<ActionReport>& reports() const;
   // Every realisation mismatch as the Actor records it (both states, index).
-  const std::vector<controller::Mismatch>& mismatches() const;
+  const std::vector<monitor::Mismatch>& mismatches() const;
   const PhysicsWorldCounts& counts() const;
   const SetupSeconds& setupSeconds() const;
   // The last observation's percepts, or null before the first.
@@ -95,4 +95,4 @@ class PhysicsWorld : public controller::World {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace pegaso
+}  // namespace pegaso::physics

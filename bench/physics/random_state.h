@@ -10,7 +10,7 @@
 #include "reasoning/scenario.h"
 #include "reasoning/state.h"
 
-namespace pegaso {
+namespace pegaso::physics {
 
 struct RandomStateOptions {
   int max_height = 4;   // payloads in a tower
@@ -58,4 +58,4 @@ inline Towers randomTowers(const Scenario& s, std::mt19937_64& rng,
   return t;
 }
 
-}  // namespace pegaso
+}  // namespace pegaso::physics

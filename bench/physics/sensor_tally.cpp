@@ -2,7 +2,7 @@
 
 #include <utility>
 
-namespace pegaso {
+namespace pegaso::physics {
 
 double smoothedRate(int64_t k, int64_t n, double prior) {
   return (static_cast<double>(k) + 2 * prior) / (static_cast<double>(n) + 2);
@@ -54,4 +54,4 @@ SensorModel SensorTally::estimate() const {
   return m;
 }
 
-}  // namespace pegaso
+}  // namespace pegaso::physics

@@ -14,7 +14,7 @@
 #include "reasoning/sensor_model.h"
 #include "reasoning/state.h"
 
-namespace pegaso {
+namespace pegaso::physics {
 
 // The bins `pegaso calibrate` uses by default (upper edges).
 inline const std::vector<double> kDefaultSensorBins{0.5, 0.8, 0.95, 1.0};
@@ -53,4 +53,4 @@ class SensorTally {
   std::array<int64_t, kPerceptKinds> unknown_{};
 };
 
-}  // namespace pegaso
+}  // namespace pegaso::physics

@@ -5,7 +5,7 @@
 
 #include "bench/physics/acting.h"
 
-namespace pegaso {
+namespace pegaso::physics {
 
 std::vector<PayloadPose> payloadPoses(const sim::World& w) {
   std::vector<PayloadPose> out;
@@ -56,4 +56,4 @@ std::vector<int> unexplainedMoves(const std::vector<PayloadPose>& before,
   return out;
 }
 
-}  // namespace pegaso
+}  // namespace pegaso::physics

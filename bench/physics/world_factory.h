@@ -7,7 +7,7 @@
 #include "bench/loop/closed_loop.h"
 #include "bench/scenario/scenario_file.h"
 
-namespace pegaso {
+namespace pegaso::physics {
 
 // "physics": a PhysicsWorld of scenario `s` (which must outlive the
 // factory), built one at a time (MuJoCo's renderer loads its OpenGL entry
@@ -15,4 +15,4 @@ namespace pegaso {
 // rendering and perceiving run in parallel); "model": loop::modelWorlds.
 loop::WorldFactory worldFactory(const ScenarioFile& s, const std::string& world);
 
-}  // namespace pegaso
+}  // namespace pegaso::physics

@@ -11,7 +11,7 @@
 
 #include "bench/io/child_process.h"
 
-namespace pegaso {
+namespace pegaso::report {
 namespace {
 
 namespace fs = std::filesystem;
@@ -93,21 +93,21 @@ std::string inlineSvg(const std::string& svg, const std::string& prefix) {
 }
 
 std::vector<std::string> runGnuplot(const GnuplotJob& job) {
-  const auto gnuplot = findOnPath("gnuplot");
+  const auto gnuplot = io::findOnPath("gnuplot");
   if (!gnuplot)
     throw PlotError("gnuplot was not found on PATH (Debian's package gnuplot-nox has it)");
   const TempFolder dir;
   for (const auto& [name, content] : job.data) writeText(dir.path() / name, content);
   writeText(dir.path() / "plots.gp", job.script);
-  ChildRun run;
+  io::ChildRun run;
   run.program = *gnuplot;
   run.args = {"plots.gp"};
   run.cwd = dir.path();
   run.out = dir.path() / "gnuplot.out";
   run.err = dir.path() / "gnuplot.err";
   run.env = {"HOME=" + dir.path().string()};  // no ~/.gnuplot of the user's changes the plots
-  const ChildStatus s = runChild(run);
-  if (s.kind != ChildStatus::Kind::kExited || s.code != 0) {
+  const io::ChildStatus s = io::runChild(run);
+  if (s.kind != io::ChildStatus::Kind::kExited || s.code != 0) {
     const std::string said = firstLine(readText(run.err));
     throw PlotError(gnuplot->string() + " " + s.describe() + (said.empty() ? "" : ": " + said));
   }
@@ -121,4 +121,4 @@ std::vector<std::string> runGnuplot(const GnuplotJob& job) {
   return svgs;
 }
 
-}  // namespace pegaso
+}  // namespace pegaso::report

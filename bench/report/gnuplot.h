@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-namespace pegaso {
+namespace pegaso::report {
 
 struct GnuplotJob {
   std::vector<std::pair<std::string, std::string>> data;  // file name, content
@@ -36,4 +36,4 @@ std::vector<std::string> runGnuplot(const GnuplotJob& job);
 // (gnuplot names its point shapes alike in every file) meeting.
 std::string inlineSvg(const std::string& svg, const std::string& prefix);
 
-}  // namespace pegaso
+}  // namespace pegaso::report

@@ -1,6 +1,6 @@
 #include "bench/report/html.h"
 
-namespace pegaso::html {
+namespace pegaso::report {
 
 using nlohmann::json;
 
@@ -80,4 +80,4 @@ figure { margin: 0; }
 figcaption { color: #6b7785; font-size: 13px; }
 )css";
 
-}  // namespace pegaso::html
+}  // namespace pegaso::report

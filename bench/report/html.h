@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-namespace pegaso::html {
+namespace pegaso::report {
 
 // `text` with &, <, >, " and ' as character references: safe in element
 // content and in quoted attribute values.
@@ -34,4 +34,4 @@ extern const char* const kPageEnd;
 // differences), sections, figures.
 extern const char* const kBaseStyle;
 
-}  // namespace pegaso::html
+}  // namespace pegaso::report

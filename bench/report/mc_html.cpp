@@ -12,7 +12,7 @@ namespace pegaso::report {
 namespace {
 
 using json = nlohmann::ordered_json;
-using html::esc;
+using report::esc;
 
 const char* const kMcStyle = R"css(
 .plot { display: flex; flex-wrap: wrap; gap: 6px 28px; align-items: flex-start; }
@@ -27,7 +27,7 @@ std::string interval(const json& j) { return mc::toText(mc::intervalFromJson(j))
 
 // A row of the summary table, its figure named by data-key for readers of the DOM.
 std::string keyed(const std::string& key, const std::string& name, const std::string& value) {
-  return "<tr data-key=\"" + html::escapeHtml(key) + "\"><th>" + html::escapeHtml(name) +
+  return "<tr data-key=\"" + report::escapeHtml(key) + "\"><th>" + report::escapeHtml(name) +
          "</th><td>" + value + "</td></tr>\n";
 }
 
@@ -64,9 +64,9 @@ std::string gatesCell(const json& s, const std::vector<mc::Gate>& gates) {
   for (const mc::Gate& g : gates) {
     const double lo = s[g.name]["lo"].get<double>();
     out += (out.empty() ? "" : "<br>") + std::string("<span class=\"gate\" data-gate=\"") +
-           html::escapeHtml(g.name) + "\">" + html::escapeHtml(g.name) + " &ge; " +
+           report::escapeHtml(g.name) + "\">" + report::escapeHtml(g.name) + " &ge; " +
            significant(g.min, 6) + ": lower bound " + fixed(lo, 4) + " " +
-           html::badge(lo >= g.min, "passed", "failed") + "</span>";
+           report::badge(lo >= g.min, "passed", "failed") + "</span>";
   }
   return out;
 }
@@ -74,7 +74,7 @@ std::string gatesCell(const json& s, const std::vector<mc::Gate>& gates) {
 std::string stopReasons(const json& stops) {
   std::string out;
   for (const auto& [reason, n] : stops.items())
-    out += (out.empty() ? "" : ", ") + html::escapeHtml(reason) + " " + esc(n);
+    out += (out.empty() ? "" : ", ") + report::escapeHtml(reason) + " " + esc(n);
   return out.empty() ? "none" : out;
 }
 
@@ -101,7 +101,7 @@ std::string otherRows(const json& s, const std::vector<mc::Gate>& gates) {
          keyed("mismatches", "mismatches",
                esc(s["mismatches"]["count"]) + " in " + esc(s["mismatches"]["runs"]) + " runs") +
          keyed("sim_faults", "sim faults",
-               html::badge(faults == 0, "0 runs", std::to_string(faults) + " runs")) +
+               report::badge(faults == 0, "0 runs", std::to_string(faults) + " runs")) +
          keyed("stop_reasons", "stop reasons", stopReasons(s["stop_reasons"])) +
          keyed("runs_per_second", "speed",
                fixed(t["runs_per_second"].get<double>(), 1) + " runs/s, " +
@@ -129,7 +129,7 @@ void summary(std::ostream& o, const json& s, const std::vector<mc::Gate>& gates)
 void section(std::ostream& o, const std::string& id, const std::string& title,
              const std::optional<std::string>& svg, const std::string& caption,
              const std::string& table) {
-  o << "<section id=\"" << id << "\">\n<h2>" << html::escapeHtml(title)
+  o << "<section id=\"" << id << "\">\n<h2>" << report::escapeHtml(title)
     << "</h2>\n<div class=\"plot\">\n<figure>\n"
     << (svg ? *svg : "<p class=\"muted\">no task was executed: nothing to plot</p>")
     << "\n<figcaption>" << caption << "</figcaption>\n</figure>\n"
@@ -153,7 +153,7 @@ std::string calibrationTable(const json& bins) {
 }
 
 std::string accuracyRow(const std::string& name, const json& a) {
-  return "<tr data-task=\"" + html::escapeHtml(name) + "\"><td>" + html::escapeHtml(name) +
+  return "<tr data-task=\"" + report::escapeHtml(name) + "\"><td>" + report::escapeHtml(name) +
          "</td><td class=\"num\">" + esc(a["tasks"]) + "</td><td>" + interval(a["state_accuracy"]) +
          "</td><td>" + interval(a["history_accuracy"]) + "</td><td>" +
          interval(a["optimal_history_accuracy"]) + "</td><td>" +
@@ -176,9 +176,10 @@ std::string injectedTable(const json& injected) {
   for (const auto& [kind, e] : injected.items()) {
     const bool off = !e["z"].is_null() && std::abs(e["z"].get<double>()) > 3;
     t += std::string("<tr class=\"") + (off ? "off" : "on") + "\" data-kind=\"" +
-         html::escapeHtml(kind) + "\"><td>" + html::escapeHtml(kind) + "</td><td class=\"num\">" +
-         esc(e["observed"]) + "</td><td class=\"num\">" + fixed(e["expected"].get<double>(), 1) +
-         "</td><td class=\"num\">" + fixed(e["sd"].get<double>(), 1) + "</td><td class=\"num\">" +
+         report::escapeHtml(kind) + "\"><td>" + report::escapeHtml(kind) +
+         "</td><td class=\"num\">" + esc(e["observed"]) + "</td><td class=\"num\">" +
+         fixed(e["expected"].get<double>(), 1) + "</td><td class=\"num\">" +
+         fixed(e["sd"].get<double>(), 1) + "</td><td class=\"num\">" +
          (e["z"].is_null() ? "-" : fixed(e["z"].get<double>(), 2)) + "</td></tr>\n";
   }
   return t + "</table>\n";
@@ -187,7 +188,7 @@ std::string injectedTable(const json& injected) {
 std::string timeTable(const json& seconds) {
   std::string t = "<table class=\"time\">\n<tr><th>stage</th><th>seconds</th></tr>\n";
   for (const auto& [stage, v] : seconds.items())
-    t += "<tr><td>" + html::escapeHtml(stage) + "</td><td class=\"num\">" +
+    t += "<tr><td>" + report::escapeHtml(stage) + "</td><td class=\"num\">" +
          fixed(v.get<double>(), 3) + "</td></tr>\n";
   return t + "</table>\n";
 }
@@ -204,8 +205,8 @@ void faults(std::ostream& o, const json& f) {
 
 std::string mcReportHtml(const json& s, const std::vector<mc::Gate>& gates, const McPlots& plots) {
   std::ostringstream o;
-  o << html::pageStart(
-      "pegaso mc: " + html::text(s["mc"]["scenario"]) + " (" + html::text(s["runs"]) + " runs)",
+  o << report::pageStart(
+      "pegaso mc: " + report::text(s["mc"]["scenario"]) + " (" + report::text(s["runs"]) + " runs)",
       kMcStyle);
   summary(o, s, gates);
   o << "<main>\n";
@@ -228,7 +229,7 @@ std::string mcReportHtml(const json& s, const std::vector<mc::Gate>& gates, cons
           "time, building the worlds among it.",
           timeTable(s["timing"]["seconds"]));
   faults(o, s["sim_faults"]);
-  o << "</main>\n" << html::kPageEnd;
+  o << "</main>\n" << report::kPageEnd;
   return o.str();
 }
 

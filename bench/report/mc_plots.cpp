@@ -9,7 +9,7 @@
 #include "bench/report/gnuplot.h"
 #include "reasoning/text.h"
 
-namespace pegaso {
+namespace pegaso::report {
 namespace {
 
 using json = nlohmann::ordered_json;
@@ -233,4 +233,4 @@ McPlots drawMcPlots(const json& summary) {
   return p;
 }
 
-}  // namespace pegaso
+}  // namespace pegaso::report

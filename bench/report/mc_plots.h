@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-namespace pegaso {
+namespace pegaso::report {
 
 struct McPlots {
   // The EP bins' observed frequency against their mean EP, with their 95%
@@ -28,4 +28,4 @@ struct McPlots {
 // Throws PlotError (bench/report/gnuplot.h) when gnuplot cannot draw them.
 McPlots drawMcPlots(const nlohmann::ordered_json& summary);
 
-}  // namespace pegaso
+}  // namespace pegaso::report

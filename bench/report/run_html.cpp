@@ -10,8 +10,8 @@
 namespace pegaso::report {
 namespace {
 
-using html::esc;
 using nlohmann::json;
+using report::esc;
 
 std::string secondsText(const json& s) {
   std::ostringstream o;
@@ -32,20 +32,21 @@ void summary(std::ostream& o, const json& r) {
   const bool stop_ok = r["stop_reason"] == "goal";
   o << "<header>\n<h1>pegaso run: " << esc(r["scenario"]) << "</h1>\n"
     << "<table class=\"summary\" id=\"summary\">\n"
-    << html::row("scenario",
-                 esc(r["scenario"]) + " <span class=\"muted\">" + esc(r["file"]) + "</span>")
-    << html::row("seed", esc(r["seed"])) << html::row("world", esc(r["world"]))
-    << html::row("goal", "<code>" + esc(r["goal"]) + "</code>")
-    << html::row("goal reached", html::badge(r["goal_reached"].get<bool>(), "yes", "no") +
-                                     " believed; " +
-                                     html::badge(r["goal_true"].get<bool>(), "holds", "fails") +
-                                     " in the true state")
-    << html::row("stop reason", html::badge(stop_ok, esc(r["stop_reason"]), esc(r["stop_reason"])) +
-                                    " " + esc(r["stop_detail"]))
-    << html::row("tasks", std::to_string(n))
-    << html::row("history diagnosed", countText(a["history_correct"].get<int>(), n))
-    << html::row("believed state true", countText(a["state_correct"].get<int>(), n))
-    << html::row("time", secondsText(r["seconds"])) << "</table>\n</header>\n";
+    << report::row("scenario",
+                   esc(r["scenario"]) + " <span class=\"muted\">" + esc(r["file"]) + "</span>")
+    << report::row("seed", esc(r["seed"])) << report::row("world", esc(r["world"]))
+    << report::row("goal", "<code>" + esc(r["goal"]) + "</code>")
+    << report::row("goal reached", report::badge(r["goal_reached"].get<bool>(), "yes", "no") +
+                                       " believed; " +
+                                       report::badge(r["goal_true"].get<bool>(), "holds", "fails") +
+                                       " in the true state")
+    << report::row("stop reason",
+                   report::badge(stop_ok, esc(r["stop_reason"]), esc(r["stop_reason"])) + " " +
+                       esc(r["stop_detail"]))
+    << report::row("tasks", std::to_string(n))
+    << report::row("history diagnosed", countText(a["history_correct"].get<int>(), n))
+    << report::row("believed state true", countText(a["state_correct"].get<int>(), n))
+    << report::row("time", secondsText(r["seconds"])) << "</table>\n</header>\n";
 }
 
 void timeline(std::ostream& o, const json& r) {
@@ -53,9 +54,9 @@ void timeline(std::ostream& o, const json& r) {
   for (const json& t : r["tasks"]) {
     const std::string id = std::to_string(t["index"].get<int>());
     o << "<li><a href=\"#task-" << id << "\">" << esc(t["task"]) << "</a> <code>"
-      << esc(html::joined(t["trace"], "; ")) << "</code> EP " << fixed(t["ep"].get<double>(), 4)
-      << " " << html::badge(t["history_correct"].get<bool>(), "diagnosed", "misdiagnosed") << " "
-      << html::badge(t["state_correct"].get<bool>(), "state right", "state wrong") << "</li>\n";
+      << esc(report::joined(t["trace"], "; ")) << "</code> EP " << fixed(t["ep"].get<double>(), 4)
+      << " " << report::badge(t["history_correct"].get<bool>(), "diagnosed", "misdiagnosed") << " "
+      << report::badge(t["state_correct"].get<bool>(), "state right", "state wrong") << "</li>\n";
   }
   o << "</ol>\n<p class=\"stop\">stopped: <b>" << esc(r["stop_reason"]) << "</b> — "
     << esc(r["stop_detail"]) << "</p>\n</nav>\n";
@@ -75,8 +76,8 @@ void diagnosisLine(std::ostream& o, const json& t) {
   if (g["alternatives"].empty()) return;
   o << "<ol class=\"alternatives\">\n";
   for (const json& a : g["alternatives"])
-    o << "<li>alternative <code>" << esc(html::joined(a["history"], " ")) << "</code> probability "
-      << significant(a["probability"].get<double>(), 6) << ", posterior "
+    o << "<li>alternative <code>" << esc(report::joined(a["history"], " "))
+      << "</code> probability " << significant(a["probability"].get<double>(), 6) << ", posterior "
       << significant(a["posterior"].get<double>(), 6)
       << (a["history"] == t["true_history"] ? " <span class=\"badge ok\">the true history</span>"
                                             : "")
@@ -116,20 +117,20 @@ void taskSection(std::ostream& o, const json& t) {
     << "\" data-task=\"" << esc(t["task"]) << "\">\n<h2>Task " << index + 1 << ": "
     << esc(t["task"]) << " <span class=\"muted\">EP " << fixed(t["ep"].get<double>(), 4)
     << ", progress " << fixed(t["progress"].get<double>(), 4) << "</span> "
-    << html::badge(t["history_correct"].get<bool>(), "history diagnosed", "history misdiagnosed")
-    << " " << html::badge(t["state_correct"].get<bool>(), "state right", "state wrong")
-    << "</h2>\n<p class=\"trace\">trace: <code>" << esc(html::joined(t["trace"], "; "))
+    << report::badge(t["history_correct"].get<bool>(), "history diagnosed", "history misdiagnosed")
+    << " " << report::badge(t["state_correct"].get<bool>(), "state right", "state wrong")
+    << "</h2>\n<p class=\"trace\">trace: <code>" << esc(report::joined(t["trace"], "; "))
     << "</code></p>\n";
-  html::instances(o, t);
-  html::frames(o, t["frames"]);
+  report::instances(o, t);
+  report::frames(o, t["frames"]);
   diagnosisLine(o, t);
   looksTable(o, t);
   o << "<div class=\"compare\">\n";
-  html::histories(o, t["true_history"], t["diagnosis"]["history"], "true history",
-                  "diagnosed history");
-  html::states(o, t["believed_state"], t["true_state"]);
+  report::histories(o, t["true_history"], t["diagnosis"]["history"], "true history",
+                    "diagnosed history");
+  report::states(o, t["believed_state"], t["true_state"]);
   o << "</div>\n";
-  html::mismatches(o, t["mismatches"]);
+  report::mismatches(o, t["mismatches"]);
   o << "<p class=\"muted\">" << secondsText(t["seconds"]) << "</p>\n</section>\n";
 }
 
@@ -140,16 +141,16 @@ void runSection(std::ostream& o, const json& r) {
   if (!r["refused"].empty()) {
     o << "<h3>Refused instances (EP below min_safety " << fixed(r["min_safety"].get<double>(), 4)
       << ")</h3>\n";
-    html::instanceTable(o, json::array(), json::array(), r["refused"]);
+    report::instanceTable(o, json::array(), json::array(), r["refused"]);
   }
   o << "<h3>True history</h3>\n<ol class=\"run-history\">\n";
   for (const json& t : r["tasks"])
-    o << "<li>" << esc(t["task"]) << ": " << html::steps(t["true_history"]) << "</li>\n";
+    o << "<li>" << esc(t["task"]) << ": " << report::steps(t["true_history"]) << "</li>\n";
   if (!r["unfinished_history"].empty())
-    o << "<li>unfinished: " << html::steps(r["unfinished_history"]) << "</li>\n";
+    o << "<li>unfinished: " << report::steps(r["unfinished_history"]) << "</li>\n";
   o << "</ol>\n<h3>Final state</h3>\n";
-  html::states(o, r["final_believed_state"], r["final_true_state"]);
-  html::mismatches(o, r["mismatches"]);
+  report::states(o, r["final_believed_state"], r["final_true_state"]);
+  report::mismatches(o, r["mismatches"]);
   o << "</section>\n";
 }
 
@@ -157,15 +158,15 @@ void runSection(std::ostream& o, const json& r) {
 
 std::string reportHtml(const json& r) {
   std::ostringstream o;
-  o << html::pageStart(
-      "pegaso run: " + html::text(r["scenario"]) + " (seed " + html::text(r["seed"]) + ")",
-      html::kRunStyle);
+  o << report::pageStart(
+      "pegaso run: " + report::text(r["scenario"]) + " (seed " + report::text(r["seed"]) + ")",
+      report::kRunStyle);
   summary(o, r);
   timeline(o, r);
   o << "<main>\n";
   for (const json& t : r["tasks"]) taskSection(o, t);
   runSection(o, r);
-  o << "</main>\n" << html::kPageEnd;
+  o << "</main>\n" << report::kPageEnd;
   return o.str();
 }
 

@@ -14,6 +14,6 @@ namespace pegaso::report {
 
 std::string reportHtml(const nlohmann::json& report);
 
-using html::escapeHtml;
+using report::escapeHtml;
 
 }  // namespace pegaso::report

@@ -6,7 +6,7 @@
 
 #include "reasoning/text.h"
 
-namespace pegaso::html {
+namespace pegaso::report {
 
 using nlohmann::json;
 
@@ -165,4 +165,4 @@ void mismatches(std::ostream& o, const json& list) {
   o << "</ul>\n";
 }
 
-}  // namespace pegaso::html
+}  // namespace pegaso::report

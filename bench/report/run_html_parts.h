@@ -10,7 +10,7 @@
 
 #include "bench/report/html.h"
 
-namespace pegaso::html {
+namespace pegaso::report {
 
 // The strings of a JSON array joined by `separator` (not escaped).
 std::string joined(const nlohmann::json& strings, const std::string& separator);
@@ -36,4 +36,4 @@ void mismatches(std::ostream& o, const nlohmann::json& list);
 // The run page's style, after kBaseStyle.
 extern const char* const kRunStyle;
 
-}  // namespace pegaso::html
+}  // namespace pegaso::report

@@ -3,7 +3,7 @@
 // steps, frames side by side.
 #include "bench/report/run_html_parts.h"
 
-namespace pegaso::html {
+namespace pegaso::report {
 
 const char* const kRunStyle = R"css(
 ol.timeline li { margin: 3px 0; }
@@ -24,4 +24,4 @@ ol.alternatives { color: #4a5560; font-size: 14px; margin-top: 0; }
 ul.mismatches, p.fault { color: #c0392b; }
 )css";
 
-}  // namespace pegaso::html
+}  // namespace pegaso::report

@@ -9,7 +9,7 @@
 namespace pegaso::report {
 namespace {
 
-using controller::StageSeconds;
+using monitor::StageSeconds;
 using nlohmann::json;
 
 json planJson(const Domain& d, const Plan& p) {
@@ -18,9 +18,9 @@ json planJson(const Domain& d, const Plan& p) {
   return j;
 }
 
-json instancesJson(const Domain& d, const std::vector<TaskInstance>& instances) {
+json instancesJson(const Domain& d, const std::vector<golog::TaskInstance>& instances) {
   json j = json::array();
-  for (const TaskInstance& i : instances)
+  for (const golog::TaskInstance& i : instances)
     j.push_back({{"task", i.task},
                  {"trace", planJson(d, i.trace)},
                  {"ep", i.ep},
@@ -35,7 +35,7 @@ json secondsJson(const StageSeconds& s) {
 }
 
 // The mismatches of `all` from index `from` on.
-json mismatchesJson(const Domain& d, const std::vector<controller::Mismatch>& all, size_t from) {
+json mismatchesJson(const Domain& d, const std::vector<monitor::Mismatch>& all, size_t from) {
   json j = json::array();
   for (size_t i = from; i < all.size(); ++i)
     j.push_back({{"action", all[i].action},
@@ -80,13 +80,13 @@ json disagreeingJson(const Domain& d, const State& s, const Percepts& ps) {
 // Each look of a task (docs/design.md, "The second look"): when it was
 // taken, the diagnosis it took part in, and its known percepts against the
 // state its look point finally explained (null when that is unexplained).
-json looksJson(const Domain& d, const controller::TaskRecord& t) {
+json looksJson(const Domain& d, const monitor::TaskRecord& t) {
   json j = json::array();
   for (size_t i = 0; i < t.looks.size(); ++i) {
-    const controller::Look& l = t.looks[i];
+    const monitor::Look& l = t.looks[i];
     size_t last = i;  // the last look at l's point
     while (last + 1 < t.looks.size() && t.looks[last + 1].number > 1) ++last;
-    const controller::Look& explaining = t.looks[last];
+    const monitor::Look& explaining = t.looks[last];
     int known = 0;
     for (const Percept& p : l.observation.percepts) known += p.known();
     j.push_back({{"executed", l.executed},
@@ -109,9 +109,9 @@ json framesJson(const std::vector<CameraFrames>& frames, bool physics) {
 }
 
 json taskJson(const Domain& d, const RunRecord& r, size_t i) {
-  const controller::TaskRecord& t = r.result.tasks[i];
-  const controller::Truth& before = i == 0 ? r.start : r.after[i - 1].truth;
-  const controller::Truth& now = r.after[i].truth;
+  const monitor::TaskRecord& t = r.result.tasks[i];
+  const monitor::Truth& before = i == 0 ? r.start : r.after[i - 1].truth;
+  const monitor::Truth& now = r.after[i].truth;
   const mc::TaskScore scored = mc::scoreTask(t, before, now);
   StageSeconds seconds = now.seconds - before.seconds;
   seconds.reasoning += t.reasoning_seconds;
@@ -128,7 +128,7 @@ json taskJson(const Domain& d, const RunRecord& r, size_t i) {
       {"true_history", toStrings(d, scored.truth)},
       {"observed_state", t.observation.state ? toJson(d, *t.observation.state) : json(nullptr)},
       {"diagnosis", diagnosisJson(d, t.diagnosis)},
-      {"belief_source", controller::beliefSourceName(t.belief_source)},
+      {"belief_source", monitor::beliefSourceName(t.belief_source)},
       {"believed_state", toJson(d, t.believed_after)},
       {"true_state", toJson(d, now.state)},
       {"history_correct", scored.history_correct},
@@ -137,19 +137,19 @@ json taskJson(const Domain& d, const RunRecord& r, size_t i) {
       {"frames", framesJson(r.after[i].frames, r.world == "physics")},
       {"seconds", secondsJson(seconds)}};
   // Only a task that looked again has its looks: one look is `observed_state`.
-  if (controller::lookedAgain(t)) j["looks"] = looksJson(d, t);
+  if (monitor::lookedAgain(t)) j["looks"] = looksJson(d, t);
   return j;
 }
 
 }  // namespace
 
-std::string stopDetail(const ScenarioFile& s, const Domain& d, const controller::RunResult& r) {
+std::string stopDetail(const ScenarioFile& s, const Domain& d, const monitor::RunResult& r) {
   switch (r.stop) {
-    case controller::StopReason::kGoal:
+    case monitor::StopReason::kGoal:
       return "the believed state satisfies the goal";
-    case controller::StopReason::kNoTask:
+    case monitor::StopReason::kNoTask:
       return "no task of the library is executable in the believed state";
-    case controller::StopReason::kNoSafeTask: {
+    case monitor::StopReason::kNoSafeTask: {
       std::string text =
           "every executable instance is below min_safety " + fixed(s.controller.min_safety, 4);
       if (!r.refused.empty())
@@ -158,9 +158,9 @@ std::string stopDetail(const ScenarioFile& s, const Domain& d, const controller:
                 fixed(r.refused.front().ep, 4);
       return text;
     }
-    case controller::StopReason::kMaxTasks:
+    case monitor::StopReason::kMaxTasks:
       return "max_tasks (" + std::to_string(s.controller.max_tasks) + ") tasks ran";
-    case controller::StopReason::kSimFault:
+    case monitor::StopReason::kSimFault:
       return "the world faulted: " + r.fault;
   }
   return "";
@@ -184,12 +184,12 @@ json reportJson(const ScenarioFile& s, const Domain& d, const golog::Goal& goal,
           {"seed", r.seed},
           {"world", r.world},
           {"goal", goal.text(d)},
-          {"goal_reached", r.result.stop == controller::StopReason::kGoal},
+          {"goal_reached", r.result.stop == monitor::StopReason::kGoal},
           {"goal_true", goal.holds(r.final.state)},
-          {"stop_reason", controller::stopReasonName(r.result.stop)},
+          {"stop_reason", monitor::stopReasonName(r.result.stop)},
           {"stop_detail", stopDetail(s, d, r.result)},
-          {"fault", r.result.stop == controller::StopReason::kSimFault ? json(r.result.fault)
-                                                                       : json(nullptr)},
+          {"fault",
+           r.result.stop == monitor::StopReason::kSimFault ? json(r.result.fault) : json(nullptr)},
           {"unfinished_history", toStrings(d, mc::stepsFrom(r.final.history, last.size()))},
           {"refused", instancesJson(d, r.result.refused)},
           {"min_safety", s.controller.min_safety},

@@ -27,19 +27,19 @@ struct CameraFrames {
 
 // What the bench read of the world after one task.
 struct TaskTruth {
-  controller::Truth truth;           // the world's truth right after the task
+  monitor::Truth truth;              // the world's truth right after the task
   std::vector<CameraFrames> frames;  // empty for the model world
 };
 
 struct RunRecord {
   std::string world;  // "physics" or "model"
   uint64_t seed = 0;
-  State initial;            // the believed initial state
-  State true_initial;       // the world's (physics: read once it settled)
-  controller::Truth start;  // the world's truth before the first task
-  controller::RunResult result;
+  State initial;         // the believed initial state
+  State true_initial;    // the world's (physics: read once it settled)
+  monitor::Truth start;  // the world's truth before the first task
+  monitor::RunResult result;
   std::vector<TaskTruth> after;  // one per task of result.tasks
-  controller::Truth final;       // the world's truth when the monitor stopped
+  monitor::Truth final;          // the world's truth when the monitor stopped
 };
 
 // The content of report.json.
@@ -48,6 +48,6 @@ nlohmann::json reportJson(const ScenarioFile& s, const Domain& d, const golog::G
 
 // One line: why the monitor stopped, with what a user needs to act on it
 // (the fault's message, the best refused instance, the task bound).
-std::string stopDetail(const ScenarioFile& s, const Domain& d, const controller::RunResult& r);
+std::string stopDetail(const ScenarioFile& s, const Domain& d, const monitor::RunResult& r);
 
 }  // namespace pegaso::report

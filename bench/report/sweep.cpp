@@ -11,7 +11,7 @@
 #include "reasoning/error.h"
 #include "reasoning/text.h"
 
-namespace pegaso::sweep {
+namespace pegaso::report {
 namespace {
 
 using Json = nlohmann::ordered_json;
@@ -104,4 +104,4 @@ std::string markdownTable(const Json& sweep) {
   return o.str();
 }
 
-}  // namespace pegaso::sweep
+}  // namespace pegaso::report

@@ -13,7 +13,7 @@
 #include "bench/scenario/scenario_file.h"
 #include "reasoning/sensor_model.h"
 
-namespace pegaso::sweep {
+namespace pegaso::report {
 
 struct Condition {
   double rgb = 0, depth = 0;  // rgb_sigma (full scale), depth_sigma (m)
@@ -54,4 +54,4 @@ std::string sensorFileComment(const ScenarioFile& s, int64_t samples, uint64_t s
 // sweep.md: a markdown table, one row per condition and mode.
 std::string markdownTable(const nlohmann::ordered_json& sweep);
 
-}  // namespace pegaso::sweep
+}  // namespace pegaso::report

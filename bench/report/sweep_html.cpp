@@ -34,7 +34,7 @@ std::string panelData(const json& sweep, const char* axis, const char* other) {
   for (const json& c : sweep["conditions"]) {
     if (c[other].get<double>() != 0) continue;
     out += std::to_string(x++) + " \"" + shortest(c[axis].get<double>()) + "\"";
-    for (const char* mode : sweep::kModes) {
+    for (const char* mode : report::kModes) {
       const json& a = c["modes"][mode]["state_accuracy"];
       out += " " + num(a["value"]) + " " + num(a["lo"]) + " " + num(a["hi"]);
     }
@@ -79,11 +79,11 @@ std::vector<std::string> drawPlots(const json& sweep) {
 }
 
 std::string cell(const json& interval) {
-  return "<td class=\"num\">" + html::escapeHtml(mc::toText(mc::intervalFromJson(interval))) +
+  return "<td class=\"num\">" + report::escapeHtml(mc::toText(mc::intervalFromJson(interval))) +
          "</td>";
 }
 
-std::string sigma(const json& v) { return html::escapeHtml(shortest(v.get<double>())); }
+std::string sigma(const json& v) { return report::escapeHtml(shortest(v.get<double>())); }
 
 std::string table(const json& sweep) {
   std::string t =
@@ -92,14 +92,14 @@ std::string table(const json& sweep) {
       "<th>optimal history accuracy</th><th>goal rate</th><th>unexplained</th></tr>\n";
   for (const json& c : sweep["conditions"])
     for (const auto& [mode, m] : c["modes"].items())
-      t += "<tr data-condition=\"" + html::esc(c["name"]) + "\" data-mode=\"" +
-           html::escapeHtml(mode) + "\"><td class=\"num\">" + sigma(c["rgb_sigma"]) +
+      t += "<tr data-condition=\"" + report::esc(c["name"]) + "\" data-mode=\"" +
+           report::escapeHtml(mode) + "\"><td class=\"num\">" + sigma(c["rgb_sigma"]) +
            "</td><td class=\"num\">" + sigma(c["depth_sigma"]) + "</td><td>" +
-           html::escapeHtml(mode) + "</td><td class=\"num\">" + html::esc(m["runs"]) +
-           "</td><td class=\"num\">" + html::esc(m["tasks"]) + "</td>" + cell(m["state_accuracy"]) +
-           cell(m["history_accuracy"]) + cell(m["optimal_history_accuracy"]) +
-           cell(m["goal_rate"]) + "<td class=\"num\">" + html::esc(m["unexplained"]["tasks"]) +
-           "</td></tr>\n";
+           report::escapeHtml(mode) + "</td><td class=\"num\">" + report::esc(m["runs"]) +
+           "</td><td class=\"num\">" + report::esc(m["tasks"]) + "</td>" +
+           cell(m["state_accuracy"]) + cell(m["history_accuracy"]) +
+           cell(m["optimal_history_accuracy"]) + cell(m["goal_rate"]) + "<td class=\"num\">" +
+           report::esc(m["unexplained"]["tasks"]) + "</td></tr>\n";
   return t + "</table>\n";
 }
 
@@ -109,12 +109,12 @@ std::string sweepReportHtml(const json& sweep) {
   const json& p = sweep["sweep"];
   const std::vector<std::string> plots = drawPlots(sweep);
   std::ostringstream o;
-  o << html::pageStart("pegaso sweep: " + html::text(p["scenario"]), kSweepStyle)
-    << "<header>\n<h1>pegaso sweep: " << html::esc(p["scenario"]) << "</h1>\n<p>"
-    << html::esc(p["file"]) << ": " << html::esc(p["runs"]) << " " << html::esc(p["world"])
-    << " runs per condition and mode, seed " << html::esc(p["seed"]) << "; sensor models from "
-    << html::esc(p["samples"]) << " arrangements; second look below "
-    << html::esc(p["look_again_below"]) << ", at most " << html::esc(p["max_looks"])
+  o << report::pageStart("pegaso sweep: " + report::text(p["scenario"]), kSweepStyle)
+    << "<header>\n<h1>pegaso sweep: " << report::esc(p["scenario"]) << "</h1>\n<p>"
+    << report::esc(p["file"]) << ": " << report::esc(p["runs"]) << " " << report::esc(p["world"])
+    << " runs per condition and mode, seed " << report::esc(p["seed"]) << "; sensor models from "
+    << report::esc(p["samples"]) << " arrangements; second look below "
+    << report::esc(p["look_again_below"]) << ", at most " << report::esc(p["max_looks"])
     << " looks.</p>\n</header>\n<main>\n<section id=\"table\">\n<h2>By condition and mode</h2>\n"
     << table(sweep) << "</section>\n<section id=\"plots\">\n<h2>State accuracy against noise</h2>\n"
     << "<figure class=\"plot\">\n";
@@ -122,7 +122,7 @@ std::string sweepReportHtml(const json& sweep) {
   o << "<figcaption>State accuracy with its 95% Wilson interval per condition: zero_one "
        "diagnoses with the exact sensor model, calibrated with the condition's calibrated model, "
        "second_look with it and the second look.</figcaption>\n</figure>\n</section>\n</main>\n"
-    << html::kPageEnd;
+    << report::kPageEnd;
   return o.str();
 }
 

@@ -25,7 +25,7 @@ struct VisionSpec : sim::RenderSpec {
 };
 
 struct ScenarioFile : Scenario {
-  ControllerSpec controller;
+  golog::ControllerSpec controller;
   VisionSpec vision;
   sim::SimSpec sim;
   bool operator==(const ScenarioFile&) const = default;

@@ -3,7 +3,7 @@
 
 #include <string>
 
-namespace pegaso {
+namespace pegaso::golog {
 
 struct ControllerSpec {
   double min_safety = 0.0;
@@ -16,4 +16,4 @@ struct ControllerSpec {
   bool operator==(const ControllerSpec&) const = default;
 };
 
-}  // namespace pegaso
+}  // namespace pegaso::golog

@@ -9,7 +9,7 @@
 #include "controller/golog/parser.h"
 #include "reasoning/expected_probability.h"
 
-namespace pegaso {
+namespace pegaso::golog {
 
 namespace {
 
@@ -109,4 +109,4 @@ TaskChoice chooseTask(const golog::Library& lib, const golog::Goal& goal, const 
   return out;
 }
 
-}  // namespace pegaso
+}  // namespace pegaso::golog

@@ -13,7 +13,7 @@
 #include "reasoning/failure_model.h"
 #include "reasoning/scenario.h"
 
-namespace pegaso {
+namespace pegaso::golog {
 
 // One executable instance of a task: the task and one of its traces σ.
 struct TaskInstance {
@@ -58,4 +58,4 @@ int wellPlaced(const golog::Library& lib, const golog::Goal& goal, const State& 
 // The believed state of a belief: its most probable world, the first on ties.
 const State& believedState(const Belief& b);
 
-}  // namespace pegaso
+}  // namespace pegaso::golog

@@ -2,7 +2,7 @@
 
 #include <utility>
 
-namespace pegaso {
+namespace pegaso::golog {
 
 TaskChoiceMemo::TaskChoiceMemo(const golog::Library& lib, const golog::Goal& goal,
                                const FailureModel& model, TaskChoiceSettings settings,
@@ -17,4 +17,4 @@ size_t TaskChoiceMemo::size() const { return memo_.size(); }
 
 int64_t TaskChoiceMemo::misses() const { return memo_.misses(); }
 
-}  // namespace pegaso
+}  // namespace pegaso::golog

@@ -11,7 +11,7 @@
 #include "controller/golog/task_choice.h"
 #include "reasoning/memo.h"
 
-namespace pegaso {
+namespace pegaso::golog {
 
 class TaskChoiceMemo {
  public:
@@ -38,4 +38,4 @@ class TaskChoiceMemo {
   Memo<State, TaskChoice, StateHash> memo_;
 };
 
-}  // namespace pegaso
+}  // namespace pegaso::golog

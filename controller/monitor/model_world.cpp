@@ -4,7 +4,7 @@
 
 #include "reasoning/clock.h"
 
-namespace pegaso::controller {
+namespace pegaso::monitor {
 
 ModelWorld::ModelWorld(const Domain& d, FailureModel injected, const State& initial, uint64_t seed)
     : domain_(d), injector_(d, std::move(injected), seed), state_(initial) {}
@@ -26,4 +26,4 @@ Truth ModelWorld::truth() const {
   return t;
 }
 
-}  // namespace pegaso::controller
+}  // namespace pegaso::monitor

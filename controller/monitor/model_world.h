@@ -12,7 +12,7 @@
 #include "reasoning/failure_model.h"
 #include "reasoning/injector.h"
 
-namespace pegaso::controller {
+namespace pegaso::monitor {
 
 class ModelWorld : public World {
  public:
@@ -28,4 +28,4 @@ class ModelWorld : public World {
   double seconds_ = 0;  // sampling and progressing: the model world's "physics"
 };
 
-}  // namespace pegaso::controller
+}  // namespace pegaso::monitor

@@ -10,13 +10,13 @@
 #include "reasoning/expected_probability.h"
 #include "reasoning/memo.h"
 
-namespace pegaso::controller {
+namespace pegaso::monitor {
 namespace {
 
 // The chosen instance's rivals: the unsafe ones (refused) and the safe ones
 // it outranked (beaten), each best first.
-void splitRivals(const TaskChoice& c, const TaskInstance* chosen, TaskRecord& r) {
-  for (const TaskInstance& i : c.instances) {
+void splitRivals(const golog::TaskChoice& c, const golog::TaskInstance* chosen, TaskRecord& r) {
+  for (const golog::TaskInstance& i : c.instances) {
     if (&i == chosen) continue;
     (i.safe ? r.beaten : r.refused).push_back(i);
   }
@@ -33,10 +33,11 @@ int badPositions(const Domain& d, const State& s) {
 // instance that brings one out of it (recover, or a task that takes it
 // straight to its goal place); otherwise, or when none does, the best safe
 // instance.
-const TaskInstance* pick(const Domain& d, const TaskChoice& c, const State& believed) {
+const golog::TaskInstance* pick(const Domain& d, const golog::TaskChoice& c,
+                                const State& believed) {
   const int bad = badPositions(d, believed);
   if (bad > 0)
-    for (const TaskInstance& i : c.instances)
+    for (const golog::TaskInstance& i : c.instances)
       if (i.safe && badPositions(d, i.ideal) < bad) return &i;
   return c.chosen();
 }
@@ -77,9 +78,9 @@ bool lookedAgain(const TaskRecord& r) {
   return false;
 }
 
-MonitorSettings MonitorSettings::fromSpec(const ControllerSpec& c, const ModelSpec& model) {
+MonitorSettings MonitorSettings::fromSpec(const golog::ControllerSpec& c, const ModelSpec& model) {
   MonitorSettings s;
-  s.choice = TaskChoiceSettings::fromSpec(c);
+  s.choice = golog::TaskChoiceSettings::fromSpec(c);
   s.max_tasks = c.max_tasks;
   s.preference = parsePreference(model.preference);
   s.observe_each_action = c.observe == "after_action";
@@ -117,7 +118,7 @@ class Monitor::Impl {
   MonitorSettings settings_;
   // What the monitor remembers, each for this many keys at most.
   static constexpr size_t kRemembered = 4096;
-  mutable TaskChoiceMemo choices_;
+  mutable golog::TaskChoiceMemo choices_;
   mutable Memo<PlanKey, Diagnosis, PlanKeyHash> diagnoses_;
 };
 
@@ -242,8 +243,8 @@ RunResult Monitor::Impl::run(World& world, const State& initial,
       break;
     }
     const auto t0 = Clock::now();
-    const std::shared_ptr<const TaskChoice> choice = choices_.choose(believed);
-    const TaskInstance* chosen = pick(domain_, *choice, believed);
+    const std::shared_ptr<const golog::TaskChoice> choice = choices_.choose(believed);
+    const golog::TaskInstance* chosen = pick(domain_, *choice, believed);
     TaskRecord r;
     r.reasoning_seconds = secondsSince(t0);
     out.reasoning_seconds += r.reasoning_seconds;
@@ -274,4 +275,4 @@ RunResult Monitor::Impl::run(World& world, const State& initial,
   return out;
 }
 
-}  // namespace pegaso::controller
+}  // namespace pegaso::monitor

@@ -22,7 +22,7 @@
 #include "reasoning/scenario.h"
 #include "reasoning/sensor_model.h"
 
-namespace pegaso::controller {
+namespace pegaso::monitor {
 
 enum class StopReason { kGoal, kNoTask, kNoSafeTask, kMaxTasks, kSimFault };
 // "goal", "no_task", "no_safe_task", "max_tasks", "sim_fault".
@@ -50,14 +50,14 @@ struct Look {
 
 // One task of a run, as the controller saw it.
 struct TaskRecord {
-  int index = 0;                      // 0, 1, ...
-  TaskInstance chosen;                // the task, its trace, EP and expected progress
-  std::vector<TaskInstance> refused;  // instances under min_safety, best first
-  std::vector<TaskInstance> beaten;   // the other safe instances, best first
-  State believed_before;              // the believed state the task was chosen in
-  int executed = 0;                   // the actions of the trace executed (all, unless given up)
-  Observation observation;            // the last look
-  Diagnosis diagnosis;                // of the last look, against the executed actions
+  int index = 0;                             // 0, 1, ...
+  golog::TaskInstance chosen;                // the task, its trace, EP and expected progress
+  std::vector<golog::TaskInstance> refused;  // instances under min_safety, best first
+  std::vector<golog::TaskInstance> beaten;   // the other safe instances, best first
+  State believed_before;                     // the believed state the task was chosen in
+  int executed = 0;         // the actions of the trace executed (all, unless given up)
+  Observation observation;  // the last look
+  Diagnosis diagnosis;      // of the last look, against the executed actions
   // Every look, in order (the last is `observation`); the last one's number
   // is how many looks `diagnosis` used.
   std::vector<Look> looks;
@@ -75,12 +75,12 @@ struct RunResult {
   std::vector<TaskRecord> tasks;
   State final_believed;
   // For kNoSafeTask: every instance, all under min_safety, best first.
-  std::vector<TaskInstance> refused;
+  std::vector<golog::TaskInstance> refused;
   double reasoning_seconds = 0;
 };
 
 struct MonitorSettings {
-  TaskChoiceSettings choice;
+  golog::TaskChoiceSettings choice;
   int max_tasks = 20;
   Preference preference = Preference::kMap;
   int k_alternatives = 3;
@@ -96,7 +96,7 @@ struct MonitorSettings {
   double look_again_below = 0;
   int max_looks = 1;
   // The scenario's controller block and its model's diagnosis preference.
-  static MonitorSettings fromSpec(const ControllerSpec& c, const ModelSpec& model);
+  static MonitorSettings fromSpec(const golog::ControllerSpec& c, const ModelSpec& model);
 };
 
 class Monitor {
@@ -122,4 +122,4 @@ class Monitor {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace pegaso::controller
+}  // namespace pegaso::monitor

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace pegaso::controller {
+namespace pegaso::monitor {
 
 StageSeconds& StageSeconds::operator+=(const StageSeconds& o) {
   physics += o.physics;
@@ -45,4 +45,4 @@ std::string Mismatch::message(const Domain& d) const {
   return out;
 }
 
-}  // namespace pegaso::controller
+}  // namespace pegaso::monitor

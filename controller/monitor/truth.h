@@ -12,7 +12,7 @@
 #include "reasoning/event.h"
 #include "reasoning/state.h"
 
-namespace pegaso::controller {
+namespace pegaso::monitor {
 
 // Seconds by stage: a world's (physics, planning, render, vision) and the
 // monitor's reasoning.
@@ -47,4 +47,4 @@ struct Truth {
   StageSeconds seconds;              // the world's time so far
 };
 
-}  // namespace pegaso::controller
+}  // namespace pegaso::monitor

@@ -14,7 +14,7 @@
 #include "reasoning/percept.h"
 #include "reasoning/state.h"
 
-namespace pegaso::controller {
+namespace pegaso::monitor {
 
 // What one look at the scene gives the robot: percepts, and the state they
 // fix when they fix all of it.
@@ -44,4 +44,4 @@ class World {
   virtual Truth truth() const = 0;
 };
 
-}  // namespace pegaso::controller
+}  // namespace pegaso::monitor

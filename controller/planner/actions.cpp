@@ -4,7 +4,7 @@
 
 #include "controller/planner/planner.h"
 
-namespace pegaso::controller {
+namespace pegaso::planner {
 
 namespace {
 
@@ -201,4 +201,4 @@ std::optional<ActionPath> Planner::moveToPath(int x, PlaceId y, const PlanningSc
   return none(why, reached ? NoPath::kCollision : NoPath::kNoIk);
 }
 
-}  // namespace pegaso::controller
+}  // namespace pegaso::planner

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <functional>
 
-namespace pegaso::controller {
+namespace pegaso::planner {
 
 namespace {
 
@@ -229,4 +229,4 @@ std::vector<double> CollisionModel::jointReach(double held_radius) const {
   return out;
 }
 
-}  // namespace pegaso::controller
+}  // namespace pegaso::planner

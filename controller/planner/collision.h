@@ -12,7 +12,7 @@
 
 #include "controller/planner/ik.h"
 
-namespace pegaso::controller {
+namespace pegaso::planner {
 
 // The world a configuration is checked in.
 struct CollisionScene {
@@ -97,4 +97,4 @@ class CollisionModel {
 // by `pad` on every side (negative: shrunk).
 std::shared_ptr<fcl::CollisionGeometryd> fclShape(const sim::GeomInfo& geom, double pad);
 
-}  // namespace pegaso::controller
+}  // namespace pegaso::planner

@@ -5,7 +5,7 @@
 #include <random>
 #include <stdexcept>
 
-namespace pegaso::controller {
+namespace pegaso::planner {
 
 ArmModel::ArmModel(const mjModel* m, const std::string& ee_site)
     : m_(m), joints_(sim::hingeAndSlideJoints(m)), site_(sim::site(m, ee_site)) {
@@ -111,4 +111,4 @@ std::optional<Eigen::VectorXd> Ik::solve(const Pose& target, const Eigen::Vector
   return best;
 }
 
-}  // namespace pegaso::controller
+}  // namespace pegaso::planner

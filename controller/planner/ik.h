@@ -14,7 +14,7 @@
 #include "sim/model_query.h"
 #include "sim/mujoco_handles.h"
 
-namespace pegaso::controller {
+namespace pegaso::planner {
 
 // A rigid pose in the world frame.
 struct Pose {
@@ -98,4 +98,4 @@ class Ik {
 // The rotation taking frame a to frame b, as a rotation vector (world frame).
 Eigen::Vector3d rotationError(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b);
 
-}  // namespace pegaso::controller
+}  // namespace pegaso::planner

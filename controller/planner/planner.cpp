@@ -6,7 +6,7 @@
 
 #include "sim/truth.h"
 
-namespace pegaso::controller {
+namespace pegaso::planner {
 
 namespace {
 
@@ -171,4 +171,4 @@ std::optional<std::vector<Eigen::VectorXd>> Planner::transit(const Eigen::Vector
   return keys;
 }
 
-}  // namespace pegaso::controller
+}  // namespace pegaso::planner

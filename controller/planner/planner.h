@@ -18,7 +18,7 @@
 #include "reasoning/action.h"
 #include "reasoning/scenario.h"
 
-namespace pegaso::controller {
+namespace pegaso::planner {
 
 // Where the tool goes, as the world defines its places (bench fills this
 // from sim/ so both agree).
@@ -171,4 +171,4 @@ class Planner {
 // The tool down (its z axis along world -z) turned by yaw about world z.
 Eigen::Matrix3d toolDownRotation(double yaw);
 
-}  // namespace pegaso::controller
+}  // namespace pegaso::planner

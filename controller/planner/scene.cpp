@@ -4,7 +4,7 @@
 
 #include "controller/planner/planner.h"
 
-namespace pegaso::controller {
+namespace pegaso::planner {
 
 namespace {
 
@@ -107,4 +107,4 @@ std::optional<ActionPath> Planner::findLostPath(const State& s, const PlanningSc
   return std::nullopt;
 }
 
-}  // namespace pegaso::controller
+}  // namespace pegaso::planner

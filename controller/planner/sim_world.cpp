@@ -3,7 +3,7 @@
 #include "sim/arm_geometry.h"
 #include "sim/truth.h"
 
-namespace pegaso::controller {
+namespace pegaso::planner {
 
 PlannerOptions plannerOptionsFor(const sim::World& w) {
   (void)w;
@@ -28,4 +28,4 @@ PlanningScene planningScene(const sim::World& w) {
   return s;
 }
 
-}  // namespace pegaso::controller
+}  // namespace pegaso::planner

@@ -7,7 +7,7 @@
 #include "controller/planner/planner.h"
 #include "sim/world.h"
 
-namespace pegaso::controller {
+namespace pegaso::planner {
 
 PlannerOptions plannerOptionsFor(const sim::World& w);
 
@@ -15,4 +15,4 @@ PlannerOptions plannerOptionsFor(const sim::World& w);
 // body in the gripper's frame).
 PlanningScene planningScene(const sim::World& w);
 
-}  // namespace pegaso::controller
+}  // namespace pegaso::planner

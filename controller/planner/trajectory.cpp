@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace pegaso::controller {
+namespace pegaso::planner {
 
 namespace {
 
@@ -122,4 +122,4 @@ sim::ArmMotion stopShortAndReturn(const sim::ArmMotion& m, double fraction,
   return out;
 }
 
-}  // namespace pegaso::controller
+}  // namespace pegaso::planner

@@ -10,7 +10,7 @@
 
 #include "sim/executor.h"
 
-namespace pegaso::controller {
+namespace pegaso::planner {
 
 struct TimingOptions {
   double max_velocity = 5.0;       // rad/s, every joint
@@ -46,4 +46,4 @@ sim::ArmMotion makeMotion(const std::vector<Eigen::VectorXd>& keys, const Timing
 // timed by a minimum-jerk profile. Nothing is held or released after it.
 sim::ArmMotion stopShortAndReturn(const sim::ArmMotion& m, double fraction, const TimingOptions& o);
 
-}  // namespace pegaso::controller
+}  // namespace pegaso::planner

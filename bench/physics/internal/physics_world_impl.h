@@ -15,7 +15,7 @@
 #include "vision/camera.h"
 #include "vision/perceiver.h"
 
-namespace pegaso {
+namespace pegaso::physics {
 
 // The last observation, kept for a report: the views as vision got them and
 // its perception (detections, relations, namings, percepts).
@@ -37,7 +37,7 @@ struct PhysicsWorld::Impl {
   std::mt19937_64 noise_rng;  // the sensor noise's own stream
   std::vector<ActionReport> reports;
   PhysicsWorldCounts counts;
-  controller::StageSeconds seconds;
+  monitor::StageSeconds seconds;
   std::optional<LastObservation> last;
 };
 
@@ -47,4 +47,4 @@ struct PhysicsWorldInternals {
   static sim::World& simWorld(PhysicsWorld& w) { return w.impl_->world; }
 };
 
-}  // namespace pegaso
+}  // namespace pegaso::physics

@@ -39,9 +39,9 @@ fs::path weakVisionScenario(const fs::path& dir) {
   return dir / "weak_vision.yaml";
 }
 
-std::vector<double> posteriors(const controller::RunResult& r) {
+std::vector<double> posteriors(const monitor::RunResult& r) {
   std::vector<double> out;
-  for (const controller::TaskRecord& t : r.tasks) out.push_back(t.diagnosis.state_posterior);
+  for (const monitor::TaskRecord& t : r.tasks) out.push_back(t.diagnosis.state_posterior);
   return out;
 }
 
@@ -67,13 +67,13 @@ TEST(ClosedLoopFixture, RunsTheLoopOfPegasoRunSensorModelAndLooksIncluded) {
   const auto report = nlohmann::json::parse(r.out);
 
   const auto world = fixture.world(kSeed);
-  const controller::RunResult run = fixture.run(*world);
+  const monitor::RunResult run = fixture.run(*world);
   ASSERT_EQ(run.tasks.size(), report["tasks"].size());
   ASSERT_FALSE(run.tasks.empty());
   int looked_again = 0;
   for (size_t i = 0; i < run.tasks.size(); ++i) {
     SCOPED_TRACE("task " + std::to_string(i + 1));
-    const controller::TaskRecord& t = run.tasks[i];
+    const monitor::TaskRecord& t = run.tasks[i];
     const auto& j = report["tasks"][i];
     EXPECT_EQ(t.chosen.task, j["task"].get<std::string>());
     std::string trace;
@@ -81,8 +81,8 @@ TEST(ClosedLoopFixture, RunsTheLoopOfPegasoRunSensorModelAndLooksIncluded) {
     EXPECT_EQ(toString(fixture.d, t.chosen.trace), trace);
     ASSERT_TRUE(t.diagnosis.consistent);
     EXPECT_EQ(t.diagnosis.state_posterior, j["diagnosis"]["state_posterior"].get<double>());
-    EXPECT_EQ(controller::lookedAgain(t), j.contains("looks"));
-    looked_again += controller::lookedAgain(t);
+    EXPECT_EQ(monitor::lookedAgain(t), j.contains("looks"));
+    looked_again += monitor::lookedAgain(t);
   }
   EXPECT_GT(looked_again, 0);
 

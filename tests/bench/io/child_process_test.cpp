@@ -11,7 +11,7 @@
 
 #include "tests/bench/cli/cli_runner.h"
 
-namespace pegaso {
+namespace pegaso::io {
 namespace {
 
 namespace fs = std::filesystem;
@@ -90,4 +90,4 @@ TEST(RunChild, AnUnwritableOutputIsAnError) {
 }
 
 }  // namespace
-}  // namespace pegaso
+}  // namespace pegaso::io

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace pegaso {
+namespace pegaso::io {
 namespace {
 
 // The PNG's RGB8 pixels, its width and height; fails the test if it does not decode.
@@ -53,4 +53,4 @@ TEST(EncodePng, AnEmptyImageIsRefused) {
 }
 
 }  // namespace
-}  // namespace pegaso
+}  // namespace pegaso::io

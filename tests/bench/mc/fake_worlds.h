@@ -16,7 +16,7 @@ namespace pegaso::mc::testing {
 // The model world, throwing `T(message)` at its `at`-th execute (0-based)
 // or, with at < 0, at its first observe.
 template <class T>
-class ThrowingWorld : public controller::World {
+class ThrowingWorld : public monitor::World {
  public:
   ThrowingWorld(const Domain& d, const ScenarioFile& s, uint64_t seed, int at, std::string message)
       : inner_(d, FailureModel::fromSpec(d, s.injected()), State::initial(d, s), seed),
@@ -26,14 +26,14 @@ class ThrowingWorld : public controller::World {
     if (executed_++ == at_) throw T(message_);
     inner_.execute(a);
   }
-  controller::Observation observe() override {
+  monitor::Observation observe() override {
     if (at_ < 0) throw T(message_);
     return inner_.observe();
   }
-  controller::Truth truth() const override { return inner_.truth(); }
+  monitor::Truth truth() const override { return inner_.truth(); }
 
  private:
-  controller::ModelWorld inner_;
+  monitor::ModelWorld inner_;
   int at_, executed_ = 0;
   std::string message_;
 };

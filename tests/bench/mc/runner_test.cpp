@@ -56,10 +56,10 @@ TEST(RunAll, RunIDependsOnSAndIAlone) {
 TEST(RunAll, FaultingRunsAreRecordedAndTheOthersGoOn) {
   // Worlds of even seeds fault at their third action.
   const WorldFactory faulty = [](const Domain& d,
-                                 uint64_t seed) -> std::unique_ptr<controller::World> {
+                                 uint64_t seed) -> std::unique_ptr<monitor::World> {
     if (seed % 2 == 0)
-      return std::make_unique<testing::ThrowingWorld<controller::WorldFault>>(d, pallet(), seed, 2,
-                                                                              "diverged");
+      return std::make_unique<testing::ThrowingWorld<monitor::WorldFault>>(d, pallet(), seed, 2,
+                                                                           "diverged");
     return loop::modelWorlds(pallet())(d, seed);
   };
   std::vector<int64_t> indices(16);

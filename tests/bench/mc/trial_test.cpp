@@ -69,8 +69,8 @@ TEST(Trial, AWorldFaultMidwayKeepsTheTasksBeforeIt) {
   // Every task of express_pallet's library has four actions: the fault at
   // the sixth action ends the second task.
   const Trial trial(pallet(), [](const Domain& d, uint64_t seed) {
-    return std::make_unique<ThrowingWorld<controller::WorldFault>>(d, pallet(), seed, 5,
-                                                                   "physics diverged");
+    return std::make_unique<ThrowingWorld<monitor::WorldFault>>(d, pallet(), seed, 5,
+                                                                "physics diverged");
   });
   const RunRecord r = trial.run(0, 99);
   EXPECT_EQ(r.stop_reason, "sim_fault");
@@ -83,7 +83,7 @@ TEST(Trial, AWorldFaultMidwayKeepsTheTasksBeforeIt) {
 }
 
 TEST(Trial, AWorldThatCannotBeBuiltIsASimFault) {
-  const Trial trial(pallet(), [](const Domain&, uint64_t) -> std::unique_ptr<controller::World> {
+  const Trial trial(pallet(), [](const Domain&, uint64_t) -> std::unique_ptr<monitor::World> {
     throw std::runtime_error("osmesa: cannot create a context");
   });
   const RunRecord r = trial.run(7, 1);

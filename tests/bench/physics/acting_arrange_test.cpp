@@ -9,7 +9,7 @@
 #include "reasoning/error.h"
 #include "sim/arrange.h"
 
-namespace pegaso {
+namespace pegaso::physics {
 namespace {
 
 ScenarioFile expressPallet() {
@@ -68,4 +68,4 @@ TEST(Arrange, RejectsANonState) {
 }
 
 }  // namespace
-}  // namespace pegaso
+}  // namespace pegaso::physics

@@ -10,7 +10,7 @@
 #include "controller/golog/task_choice.h"
 #include "tests/fixtures/world.h"
 
-namespace pegaso {
+namespace pegaso::physics {
 namespace {
 
 ModelSpec alwaysSucceeds(ModelSpec m) {
@@ -34,23 +34,23 @@ TEST_P(ActingGoal, TopRankedTasksReachTheGoalInPhysics) {
   const golog::Library lib = golog::loadLibrary(s.tasks_path, d);
   const golog::Goal goal = golog::Goal::fromScenario(d, s);
   const FailureModel model = FailureModel::fromSpec(d, s.model);  // as `pegaso tasks` ranks
-  const TaskChoiceSettings settings = TaskChoiceSettings::fromSpec(s.controller);
+  const golog::TaskChoiceSettings settings = golog::TaskChoiceSettings::fromSpec(s.controller);
   Actor actor(s, w, s.seed);
   ASSERT_EQ(actor.initial(), State::initial(d, s));
   std::string log;
   for (int task = 0; task <= s.controller.max_tasks; ++task) {
     const State now = w.trueState();
-    const controller::PlanningScene scene = controller::planningScene(w);
+    const planner::PlanningScene scene = planner::planningScene(w);
     auto possG = [&](const State& st, const Action& a) {
       return actor.planner().possG(a, st, &scene);
     };
-    const TaskChoice c = chooseTask(lib, goal, model, Belief::known(now), settings, possG);
+    const golog::TaskChoice c = chooseTask(lib, goal, model, Belief::known(now), settings, possG);
     if (c.goal_reached) {
       EXPECT_TRUE(goal.holds(w.trueState()));
       EXPECT_TRUE(actor.mismatches().empty());
       return;
     }
-    const TaskInstance* best = c.chosen();
+    const golog::TaskInstance* best = c.chosen();
     ASSERT_NE(best, nullptr) << "no executable instance in " << now.toString(d) << "\n" << log;
     log += best->task + ": " + toString(d, best->trace) + "\n";
     for (const Action& a : best->trace) {
@@ -74,4 +74,4 @@ INSTANTIATE_TEST_SUITE_P(Shipped, ActingGoal,
                          });
 
 }  // namespace
-}  // namespace pegaso
+}  // namespace pegaso::physics

@@ -13,7 +13,7 @@
 #include "sim/realise_ground.h"
 #include "tests/fixtures/world.h"
 
-namespace pegaso {
+namespace pegaso::physics {
 namespace {
 
 PlaceId id(const sim::World& w, const char* name) { return *w.domain().find(name); }
@@ -59,8 +59,8 @@ TEST(CarryOntoATower, FromBesideItLeavesTheTowerStanding) {
 // goTo left the arm.
 bool goesDownOn(Actor& actor, sim::World& w, int x) {
   State s = w.trueState();
-  controller::Planner& planner = actor.planner();
-  auto go = planner.findPath(Action::goTo(x), s, controller::planningScene(w));
+  planner::Planner& planner = actor.planner();
+  auto go = planner.findPath(Action::goTo(x), s, planner::planningScene(w));
   if (!go) return false;
   const std::vector<double>& end = go->motions.back().q.back();
   std::array<double, sim::kArmJoints> q{};
@@ -68,7 +68,7 @@ bool goesDownOn(Actor& actor, sim::World& w, int x) {
   w.teleportArm(q);
   mj_forward(w.model(), w.data());
   progressInPlace(w.domain(), s, Action::goTo(x));
-  return planner.findPath(Action::grasp(x), s, controller::planningScene(w)).has_value();
+  return planner.findPath(Action::grasp(x), s, planner::planningScene(w)).has_value();
 }
 
 // Pegaso run of express_pallet, seed 8392123148533390784: p6 fell 2 cm off
@@ -102,4 +102,4 @@ TEST(FallenPayload, RestsWhereTheGripperCanComeDownOnIt) {
 }
 
 }  // namespace
-}  // namespace pegaso
+}  // namespace pegaso::physics

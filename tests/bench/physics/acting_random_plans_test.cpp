@@ -18,7 +18,7 @@
 #include "bench/scenario/yaml.h"
 #include "tests/fixtures/world.h"
 
-namespace pegaso {
+namespace pegaso::physics {
 namespace {
 
 constexpr int kRuns = 80;
@@ -120,4 +120,4 @@ INSTANTIATE_TEST_SUITE_P(Shipped, RandomPlans, ::testing::ValuesIn(shippedFiles(
                          });
 
 }  // namespace
-}  // namespace pegaso
+}  // namespace pegaso::physics

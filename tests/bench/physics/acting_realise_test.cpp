@@ -13,7 +13,7 @@
 #include "sim/truth.h"
 #include "tests/fixtures/world.h"
 
-namespace pegaso {
+namespace pegaso::physics {
 namespace {
 
 class RealiseTest : public ::testing::Test {
@@ -207,4 +207,4 @@ TEST_F(RealiseTest, FallOfAPayloadHeldAtNoPlace) {
 }
 
 }  // namespace
-}  // namespace pegaso
+}  // namespace pegaso::physics

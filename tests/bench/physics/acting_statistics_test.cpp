@@ -11,7 +11,7 @@
 #include "reasoning/injector.h"
 #include "tests/fixtures/world.h"
 
-namespace pegaso {
+namespace pegaso::physics {
 namespace {
 
 constexpr int kRuns = 200;
@@ -67,7 +67,7 @@ TEST(ActingStatistics, TwoHundredExecutionsMatchTheModel) {
   const FailureModel model = FailureModel::fromSpec(d, s.injected());
   const Plan plan = parsePlan(d, kPlan);
   std::map<std::string, Tally> tallies;
-  std::vector<controller::Mismatch> mismatches;
+  std::vector<monitor::Mismatch> mismatches;
   int unplanned = 0;
   for (int run = 0; run < kRuns; ++run) {
     const uint64_t seed = 1000 + run;
@@ -78,7 +78,7 @@ TEST(ActingStatistics, TwoHundredExecutionsMatchTheModel) {
     mismatches.insert(mismatches.end(), actor.mismatches().begin(), actor.mismatches().end());
     tally(d, model, actor.initial(), actor.history(), tallies);
   }
-  for (const controller::Mismatch& m : mismatches)
+  for (const monitor::Mismatch& m : mismatches)
     ADD_FAILURE() << "seed " << m.seed << ", after " << m.action << ": expected "
                   << m.expected.toString(d) << ", physical " << m.physical.toString(d);
   EXPECT_EQ(unplanned, 0);
@@ -100,4 +100,4 @@ TEST(ActingStatistics, TwoHundredExecutionsMatchTheModel) {
 }
 
 }  // namespace
-}  // namespace pegaso
+}  // namespace pegaso::physics

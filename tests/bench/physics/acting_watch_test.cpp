@@ -10,7 +10,7 @@
 #include "bench/physics/acting.h"
 #include "tests/fixtures/world.h"
 
-namespace pegaso {
+namespace pegaso::physics {
 namespace {
 
 struct Forced {
@@ -73,7 +73,7 @@ TEST_F(WatchTest, APayloadThatSlidesUnexplainedIsAMismatchNamingIt) {
   EXPECT_EQ(r.moved, std::vector<int>{id(w_, "p6")});
   EXPECT_TRUE(r.mismatch());
   ASSERT_EQ(actor_.mismatches().size(), 1u);
-  const controller::Mismatch& m = actor_.mismatches()[0];
+  const monitor::Mismatch& m = actor_.mismatches()[0];
   EXPECT_EQ(m.index, 0);
   EXPECT_EQ(m.action, "goTo(p3)");
   EXPECT_EQ(m.moved, std::vector<std::string>{"p6"});
@@ -121,4 +121,4 @@ TEST(Watch, MovesBeyondTheTolerancesAreSeen) {
 }
 
 }  // namespace
-}  // namespace pegaso
+}  // namespace pegaso::physics

@@ -9,7 +9,7 @@
 
 #include "bench/io/output.h"
 
-namespace pegaso {
+namespace pegaso::physics {
 namespace {
 
 TEST(FramePng, IsTheImagesPng) {
@@ -18,7 +18,7 @@ TEST(FramePng, IsTheImagesPng) {
   f.height = 3;
   f.rgb.resize(3 * 5 * 3);
   for (size_t i = 0; i < f.rgb.size(); ++i) f.rgb[i] = static_cast<uint8_t>(i * 13);
-  EXPECT_EQ(encodePng(f), encodePng(5, 3, f.rgb.data()));
+  EXPECT_EQ(encodePng(f), io::encodePng(5, 3, f.rgb.data()));
 }
 
 TEST(FramePng, AFrameWhosePixelsDoNotMatchItsSizeIsRefused) {
@@ -30,4 +30,4 @@ TEST(FramePng, AFrameWhosePixelsDoNotMatchItsSizeIsRefused) {
 }
 
 }  // namespace
-}  // namespace pegaso
+}  // namespace pegaso::physics

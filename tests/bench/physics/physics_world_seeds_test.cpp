@@ -18,7 +18,7 @@
 #include "tests/fixtures/closed_loop.h"
 #include "tests/fixtures/paths.h"
 
-namespace pegaso {
+namespace pegaso::physics {
 namespace {
 
 const fixtures::ClosedLoop& expressPallet() {
@@ -35,7 +35,7 @@ TEST_P(PhysicsWorldSeed, StopsAndKeepsATrueBeliefWhereVisionIsRight) {
   PhysicsWorld world(loop.s, GetParam());
   State true_before = world.trueInitial();
   int fixed = 0, checked = 0;
-  const controller::RunResult r = loop.run(world, [&](const controller::TaskRecord& t) {
+  const monitor::RunResult r = loop.run(world, [&](const monitor::TaskRecord& t) {
     SCOPED_TRACE("task " + std::to_string(t.index) + ": " + toString(d, t.chosen.trace));
     const State truth = world.truth().state;
     const bool was_true = t.believed_before == true_before;
@@ -49,17 +49,17 @@ TEST_P(PhysicsWorldSeed, StopsAndKeepsATrueBeliefWhereVisionIsRight) {
     EXPECT_EQ(t.believed_after.toString(d), truth.toString(d));
   });
   EXPECT_LE(static_cast<int>(r.tasks.size()), loop.settings.max_tasks);
-  EXPECT_EQ(r.stop == controller::StopReason::kSimFault, !r.fault.empty()) << r.fault;
+  EXPECT_EQ(r.stop == monitor::StopReason::kSimFault, !r.fault.empty()) << r.fault;
   EXPECT_FALSE(r.tasks.empty());
   EXPECT_GT(checked, 0);
   std::printf(
       "seed %llu: stop %s after %zu tasks; %d observations fixed the true state, "
       "%d beliefs checked after a right look; %zu mismatches\n",
-      static_cast<unsigned long long>(GetParam()), controller::stopReasonName(r.stop),
-      r.tasks.size(), fixed, checked, world.truth().mismatches.size());
+      static_cast<unsigned long long>(GetParam()), monitor::stopReasonName(r.stop), r.tasks.size(),
+      fixed, checked, world.truth().mismatches.size());
 }
 
 INSTANTIATE_TEST_SUITE_P(ExpressPallet, PhysicsWorldSeed, ::testing::Range<uint64_t>(1, 31));
 
 }  // namespace
-}  // namespace pegaso
+}  // namespace pegaso::physics

@@ -18,7 +18,7 @@
 #include "tests/fixtures/closed_loop.h"
 #include "tests/fixtures/paths.h"
 
-namespace pegaso {
+namespace pegaso::physics {
 namespace {
 
 // Every step of the plan succeeding.
@@ -37,13 +37,13 @@ TEST_P(NothingFails, TheLoopReachesTheGoalAlongIdealHistories) {
   PhysicsWorld world(loop.s, loop.s.seed);
   ASSERT_EQ(world.trueInitial().toString(d), loop.initial.toString(d));
   Event ideal_so_far;
-  const controller::RunResult r = loop.run(world, [&](const controller::TaskRecord& t) {
+  const monitor::RunResult r = loop.run(world, [&](const monitor::TaskRecord& t) {
     SCOPED_TRACE("task " + std::to_string(t.index) + ": " + toString(d, t.chosen.trace));
-    const controller::Truth truth = world.truth();
+    const monitor::Truth truth = world.truth();
     const Event ideal = idealHistory(t.chosen.trace);
     ideal_so_far.insert(ideal_so_far.end(), ideal.begin(), ideal.end());
     EXPECT_TRUE(t.diagnosis.consistent);
-    EXPECT_EQ(t.belief_source, controller::BeliefSource::kExplained);
+    EXPECT_EQ(t.belief_source, monitor::BeliefSource::kExplained);
     EXPECT_EQ(toString(d, t.diagnosis.best.event), toString(d, ideal));
     EXPECT_EQ(toString(d, truth.history), toString(d, ideal_so_far));
     EXPECT_EQ(t.believed_after.toString(d), truth.state.toString(d));
@@ -51,9 +51,9 @@ TEST_P(NothingFails, TheLoopReachesTheGoalAlongIdealHistories) {
     EXPECT_TRUE(truth.mismatches.empty()) << truth.mismatches.front().message(d);
     EXPECT_TRUE(mistaken(d, truth.state, t.observation.percepts).empty());
   });
-  EXPECT_EQ(controller::stopReasonName(r.stop), std::string("goal")) << r.fault;
+  EXPECT_EQ(monitor::stopReasonName(r.stop), std::string("goal")) << r.fault;
   EXPECT_FALSE(r.tasks.empty());
-  const controller::Truth truth = world.truth();
+  const monitor::Truth truth = world.truth();
   EXPECT_TRUE(loop.goal.holds(truth.state)) << truth.state.toString(d);
   const int looks =
       loop.settings.observe_each_action ? world.counts().actions : static_cast<int>(r.tasks.size());
@@ -104,7 +104,7 @@ TEST(PhysicsWorld, KeepsTheLastObservationsFramesRawAndAnnotated) {
   EXPECT_EQ(world.lastPercepts(), nullptr);
   EXPECT_TRUE(world.lastImages().empty());
   EXPECT_TRUE(world.lastAnnotatedPng().empty());
-  const controller::Observation o = world.observe();
+  const monitor::Observation o = world.observe();
   ASSERT_NE(world.lastPercepts(), nullptr);
   EXPECT_EQ(text(world.domain(), *world.lastPercepts()), text(world.domain(), o.percepts));
   const std::vector<CameraImages> images = world.lastImages();
@@ -129,7 +129,7 @@ TEST(PhysicsWorld, OneSeedGivesOneRunAndObservation) {
   for (int run = 0; run < 2; ++run) {
     PhysicsWorld world(s, 3);
     for (const Action& a : plan) world.execute(a);
-    const controller::Observation o = world.observe();
+    const monitor::Observation o = world.observe();
     histories.push_back(toString(world.domain(), world.truth().history));
     looks.push_back(text(world.domain(), o.percepts));
   }
@@ -144,7 +144,7 @@ TEST(PhysicsWorld, DivergedPhysicsIsAWorldFaultNamingTheAction) {
   try {
     world.execute(Action::goTo(*world.domain().find("p3")));
     FAIL() << "no fault";
-  } catch (const controller::WorldFault& e) {
+  } catch (const monitor::WorldFault& e) {
     EXPECT_NE(std::string(e.what()).find("goTo(p3) (action 1)"), std::string::npos) << e.what();
   }
 }
@@ -156,11 +156,11 @@ TEST(PhysicsWorld, AMotionWithNoPathIsAWorldFaultNamingTheAction) {
   try {
     world.execute(Action::goTo(*world.domain().find("l5")));
     FAIL() << "no fault";
-  } catch (const controller::WorldFault& e) {
+  } catch (const monitor::WorldFault& e) {
     EXPECT_EQ(std::string(e.what()), "no path for a motion of goTo(l5) (action 1)");
   }
   EXPECT_FALSE(world.reports().back().planned);
 }
 
 }  // namespace
-}  // namespace pegaso
+}  // namespace pegaso::physics

@@ -14,7 +14,7 @@
 #include "bench/scenario/yaml.h"
 #include "reasoning/error.h"
 
-namespace pegaso {
+namespace pegaso::physics {
 namespace {
 
 // Per kind (PerceptKind's value), per bin of {0.5, 1}: P(says 1 | holds),
@@ -145,4 +145,4 @@ TEST(SensorTally, BadBinsAreInputErrors) {
 }
 
 }  // namespace
-}  // namespace pegaso
+}  // namespace pegaso::physics

@@ -18,7 +18,7 @@ using testing::Rig;
 struct Detected {
   explicit Detected(const std::string& file)
       : rig(loadScenario(fixtures::shippedScenarioPath(file)), 1),
-        spec(visionScene(rig.s, rig.world)),
+        spec(physics::visionScene(rig.s, rig.world)),
         classes(spec),
         views(rig.views()),
         cloud(buildCloud(views, classes, spec)),

@@ -29,10 +29,10 @@ struct Rig {
         s(settled.s),
         world(settled.world),
         renderer(world.model()),
-        perceiver(visionScene(s, world)) {}
+        perceiver(physics::visionScene(s, world)) {}
   // The scenario's cameras now; with rng, its sensor noise from that stream.
   std::vector<View> views(std::mt19937_64* rng = nullptr) {
-    return renderViews(renderer, world, s, rng);
+    return physics::renderViews(renderer, world, s, rng);
   }
   Perception perceive(const State* belief) { return perceiver.perceive(views(), belief); }
 
@@ -68,7 +68,7 @@ inline Scored scoreScenario(const ScenarioFile& s, int draws, std::mt19937_64* n
       std::mt19937_64 rng(1000 + i);
       const Towers t = fixtures::randomTowers(s, rng);
       try {
-        arrangeScene(rig.world, s, t, 1000 + i);
+        physics::arrangeScene(rig.world, s, t, 1000 + i);
       } catch (const std::runtime_error&) {
         ++out.arrange_failed;
         continue;

@@ -96,7 +96,7 @@ TEST(Perceive, AHeldPayloadAndALostToolArePerceived) {
     t.towers = {{"l1", {"p1", "p2"}}, {"l2", {"p4", "p5", "p6"}}};
     t.holding = "p3";
     t.ee = ee;
-    arrangeScene(rig.world, s, t, 7);
+    physics::arrangeScene(rig.world, s, t, 7);
     const State truth = rig.world.trueState();
     ASSERT_EQ(truth, State::fromTowers(d, t));
     const Perception p = rig.perceive(&truth);

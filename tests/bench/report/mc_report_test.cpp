@@ -13,7 +13,7 @@
 #include "bench/report/mc_html.h"
 #include "bench/report/mc_plots.h"
 
-namespace pegaso {
+namespace pegaso::report {
 namespace {
 
 using ::testing::HasSubstr;
@@ -118,4 +118,4 @@ TEST(InlineSvg, DropsThePrologAndPrefixesEveryIdAndReference) {
 }
 
 }  // namespace
-}  // namespace pegaso
+}  // namespace pegaso::report

@@ -13,7 +13,7 @@
 #include "bench/scenario/state_json.h"
 #include "bench/scenario/yaml.h"
 
-namespace pegaso {
+namespace pegaso::report {
 namespace {
 
 using ::testing::HasSubstr;
@@ -37,7 +37,7 @@ report::RunRecord oneTask(const Single& w, const std::string& steps, const std::
   r.world = "model";
   r.seed = 5;
   r.initial = r.true_initial = r.start.state = w.s0;
-  controller::TaskRecord t;
+  monitor::TaskRecord t;
   t.chosen.task = "move";
   t.chosen.trace = w.move;
   t.chosen.ep = 0.7;
@@ -60,7 +60,7 @@ const char* kIdeal = "<1,goTo(p1)>; <1,grasp(p1)>; <1,moveTo(p1,l2)>";
 TEST(RunReport, AFaultMidTaskKeepsItsStepsAsUnfinished) {
   Single w;
   report::RunRecord r = oneTask(w, kIdeal, kIdeal, w.moved, w.moved);
-  r.result.stop = controller::StopReason::kSimFault;
+  r.result.stop = monitor::StopReason::kSimFault;
   r.result.fault = "physics diverged during <goTo(l0)> & \"more\"";
   r.final.history.push_back(Step::failed(parseAction(w.d, "goTo(l0)")));
   const nlohmann::json j = report::reportJson(w.s, w.d, w.goal, r);
@@ -103,7 +103,7 @@ TEST(RunReport, AMisdiagnosisAndAWrongBeliefAreMarked) {
 TEST(RunReport, AnUnexplainedObservationHasNoDiagnosedHistory) {
   Single w;
   report::RunRecord r = oneTask(w, kIdeal, "", w.moved, w.moved);
-  r.result.tasks[0].belief_source = controller::BeliefSource::kPerceived;
+  r.result.tasks[0].belief_source = monitor::BeliefSource::kPerceived;
   r.result.tasks[0].diagnosis.perceived = w.moved;
   const nlohmann::json j = report::reportJson(w.s, w.d, w.goal, r);
   const nlohmann::json& g = j["tasks"][0]["diagnosis"];
@@ -131,7 +131,7 @@ TEST(RunReport, EveryTextIsEscaped) {
 // (the first look missing p1 on l2, explained as s0) or once.
 report::RunRecord lookedAt(const Single& w, bool twice) {
   report::RunRecord r = oneTask(w, kIdeal, kIdeal, w.moved, w.moved);
-  controller::TaskRecord& t = r.result.tasks[0];
+  monitor::TaskRecord& t = r.result.tasks[0];
   t.diagnosis.state = w.moved;
   t.diagnosis.state_posterior = 0.96875;
   Percepts first = perceptsOf(w.d, w.moved);
@@ -176,4 +176,4 @@ TEST(RunReport, OneLookAddsNoLooks) {
 }
 
 }  // namespace
-}  // namespace pegaso
+}  // namespace pegaso::report

@@ -20,18 +20,18 @@ TEST_P(ReachGoal, TopRankedInstancesReachTheGoal) {
   golog::Library lib = golog::loadLibrary(sc.tasks_path, d);
   golog::Goal goal = golog::Goal::fromScenario(d, sc);
   FailureModel model = FailureModel::fromSpec(d, sc.model);
-  TaskChoiceSettings settings = TaskChoiceSettings::fromSpec(sc.controller);
+  golog::TaskChoiceSettings settings = golog::TaskChoiceSettings::fromSpec(sc.controller);
   State s = State::initial(d, sc);
   std::vector<std::string> chosen;
   for (int task = 0; task <= sc.controller.max_tasks; ++task) {
-    TaskChoice c = chooseTask(lib, goal, model, Belief::known(s), settings);
+    golog::TaskChoice c = chooseTask(lib, goal, model, Belief::known(s), settings);
     EXPECT_FALSE(c.bounded.any()) << c.bounded.describe();
     if (c.goal_reached) {
       EXPECT_TRUE(goal.holds(s));
       EXPECT_LE(task, sc.controller.max_tasks);
       return;
     }
-    const TaskInstance* best = c.chosen();
+    const golog::TaskInstance* best = c.chosen();
     ASSERT_NE(best, nullptr) << "no safe instance after " << task << " tasks in " << s.toString(d);
     chosen.push_back(best->task + ": " + toString(d, best->trace));
     s = best->ideal;

@@ -21,12 +21,12 @@ namespace pegaso {
 namespace {
 
 // Every field of two choices, bit for bit (EP and progress included).
-void expectSame(const TaskChoice& a, const TaskChoice& b, const std::string& where) {
+void expectSame(const golog::TaskChoice& a, const golog::TaskChoice& b, const std::string& where) {
   EXPECT_EQ(a.goal_reached, b.goal_reached) << where;
   EXPECT_EQ(a.bounded.describe(), b.bounded.describe()) << where;
   ASSERT_EQ(a.instances.size(), b.instances.size()) << where;
   for (size_t i = 0; i < a.instances.size(); ++i) {
-    const TaskInstance &x = a.instances[i], &y = b.instances[i];
+    const golog::TaskInstance &x = a.instances[i], &y = b.instances[i];
     EXPECT_EQ(x.task, y.task) << where << " #" << i;
     EXPECT_EQ(x.task_order, y.task_order) << where << " #" << i;
     EXPECT_EQ(x.trace_order, y.trace_order) << where << " #" << i;
@@ -45,8 +45,8 @@ struct Loop {
         lib(golog::loadLibrary(s.tasks_path, d)),
         goal(golog::Goal::fromScenario(d, s)),
         model(FailureModel::fromSpec(d, s.model)),
-        settings(TaskChoiceSettings::fromSpec(s.controller)) {}
-  TaskChoice fresh(const State& x) const {
+        settings(golog::TaskChoiceSettings::fromSpec(s.controller)) {}
+  golog::TaskChoice fresh(const State& x) const {
     return chooseTask(lib, goal, model, Belief::known(x), settings);
   }
   // States the closed loop meets: from the initial state, a random
@@ -60,9 +60,9 @@ struct Loop {
       State x = State::initial(d, s);
       for (int task = 0; task < 8; ++task) {
         out.push_back(x);
-        const TaskChoice c = fresh(x);
+        const golog::TaskChoice c = fresh(x);
         if (c.instances.empty()) break;
-        const TaskInstance& i = c.instances[rng() % c.instances.size()];
+        const golog::TaskInstance& i = c.instances[rng() % c.instances.size()];
         for (const Action& a : i.trace) applyOutcome(d, x, a, injector.sample(x, a));
       }
     }
@@ -75,7 +75,7 @@ struct Loop {
   golog::Library lib;
   golog::Goal goal;
   FailureModel model;
-  TaskChoiceSettings settings;
+  golog::TaskChoiceSettings settings;
 };
 
 // The different choices among states: each instance's task, trace and EP.
@@ -83,7 +83,7 @@ size_t differentChoices(const Loop& loop, const std::set<State>& states) {
   std::set<std::string> seen;
   for (const State& x : states) {
     std::string text;
-    for (const TaskInstance& i : loop.fresh(x).instances)
+    for (const golog::TaskInstance& i : loop.fresh(x).instances)
       text += i.task + ":" + toString(loop.d, i.trace) + ":" + std::to_string(i.ep) + ";";
     seen.insert(text);
   }
@@ -97,7 +97,7 @@ class MemoEveryScenario : public ::testing::TestWithParam<const char*> {};
 TEST_P(MemoEveryScenario, RememberedChoicesAreTheFreshOnes) {
   const Loop loop(GetParam());
   std::vector<State> states = loop.states(11, 20, 60);
-  TaskChoiceMemo memo(loop.lib, loop.goal, loop.model, loop.settings, 100000);
+  golog::TaskChoiceMemo memo(loop.lib, loop.goal, loop.model, loop.settings, 100000);
   for (int pass = 0; pass < 2; ++pass) {
     std::shuffle(states.begin(), states.end(), std::mt19937_64(pass));
     for (const State& x : states) expectSame(*memo.choose(x), loop.fresh(x), x.toString(loop.d));
@@ -114,7 +114,7 @@ TEST_P(MemoEveryScenario, RememberedChoicesAreTheFreshOnes) {
 TEST_P(MemoEveryScenario, AFullMemoEmptiesAndStaysRight) {
   const Loop loop(GetParam());
   const std::vector<State> states = loop.states(12, 3, 20);
-  TaskChoiceMemo memo(loop.lib, loop.goal, loop.model, loop.settings, 5);
+  golog::TaskChoiceMemo memo(loop.lib, loop.goal, loop.model, loop.settings, 5);
   for (int pass = 0; pass < 2; ++pass)
     for (const State& x : states) {
       expectSame(*memo.choose(x), loop.fresh(x), x.toString(loop.d));
@@ -131,10 +131,10 @@ INSTANTIATE_TEST_SUITE_P(Shipped, MemoEveryScenario,
 TEST(TaskChoiceMemoThreads, TwoThreadsGetTheFreshChoices) {
   const Loop loop("express_pallet.yaml");
   const std::vector<State> states = loop.states(13, 4, 10);
-  std::vector<TaskChoice> fresh;
+  std::vector<golog::TaskChoice> fresh;
   for (const State& x : states) fresh.push_back(loop.fresh(x));
-  TaskChoiceMemo memo(loop.lib, loop.goal, loop.model, loop.settings, 16);
-  std::vector<std::vector<std::shared_ptr<const TaskChoice>>> got(2);
+  golog::TaskChoiceMemo memo(loop.lib, loop.goal, loop.model, loop.settings, 16);
+  std::vector<std::vector<std::shared_ptr<const golog::TaskChoice>>> got(2);
   std::vector<std::thread> threads;
   for (int t = 0; t < 2; ++t)
     threads.emplace_back([&, t] {

@@ -22,16 +22,16 @@ class ChooseTask : public ::testing::Test {
   FailureModel model = FailureModel::fromSpec(d, ModelSpec{});  // docs/theory.md's defaults
   State mixed = towers(d, {{{"l1", {"p1", "p2"}}, {"l2", {"p3"}}}, {"p4"}, "", "l0"});
 
-  TaskChoice choose(const State& s, double min_safety = 0) {
-    TaskChoiceSettings settings;
+  golog::TaskChoice choose(const State& s, double min_safety = 0) {
+    golog::TaskChoiceSettings settings;
     settings.min_safety = min_safety;
     return chooseTask(lib, goal, model, Belief::known(s), settings);
   }
-  std::string row(const TaskInstance& i) { return i.task + ": " + toString(d, i.trace); }
+  std::string row(const golog::TaskInstance& i) { return i.task + ": " + toString(d, i.trace); }
 };
 
 TEST_F(ChooseTask, RanksByExpectedProgressThenEpThenTaskAndTraceOrder) {
-  TaskChoice c = choose(mixed);
+  golog::TaskChoice c = choose(mixed);
   EXPECT_FALSE(c.goal_reached);
   EXPECT_FALSE(c.bounded.any());
   std::vector<std::string> rows;
@@ -55,7 +55,7 @@ TEST_F(ChooseTask, RanksByExpectedProgressThenEpThenTaskAndTraceOrder) {
 }
 
 TEST_F(ChooseTask, ProgressAndEpByHand) {
-  TaskChoice c = choose(mixed);
+  golog::TaskChoice c = choose(mixed);
   // found p2 -> l4: goTo .95, then either grasp .9 and moveTo .9, or a failed
   // grasp (.1) whose shift (.1, split over the clear l3, l4, l5) lands p2 on l4.
   double placed = 0.95 * (0.9 * 0.9 + 0.1 * 0.1 / 3);
@@ -70,16 +70,17 @@ TEST_F(ChooseTask, ProgressAndEpByHand) {
 }
 
 TEST_F(ChooseTask, MinSafetyRefusesButStillLists) {
-  TaskChoice strict = choose(mixed, 0.9);
+  golog::TaskChoice strict = choose(mixed, 0.9);
   EXPECT_EQ(strict.instances.size(), 5u);
   for (const auto& i : strict.instances) EXPECT_FALSE(i.safe);
   EXPECT_EQ(strict.chosen(), nullptr);
-  TaskChoice loose = choose(mixed, 0.75);
+  golog::TaskChoice loose = choose(mixed, 0.75);
   for (const auto& i : loose.instances) EXPECT_TRUE(i.safe);
 }
 
 TEST_F(ChooseTask, NothingRunsAtTheGoal) {
-  TaskChoice c = choose(towers(d, {{{"l3", {"p1", "p3"}}, {"l4", {"p2"}}}, {"p4"}, "", "l0"}));
+  golog::TaskChoice c =
+      choose(towers(d, {{{"l3", {"p1", "p3"}}, {"l4", {"p2"}}}, {"p4"}, "", "l0"}));
   EXPECT_TRUE(c.goal_reached);
   EXPECT_TRUE(c.instances.empty());
   EXPECT_EQ(c.chosen(), nullptr);
@@ -88,8 +89,8 @@ TEST_F(ChooseTask, NothingRunsAtTheGoal) {
 TEST_F(ChooseTask, TracesComeFromTheMostProbableWorld) {
   State other = towers(d, {{{"l3", {"p1"}}, {"l2", {"p3"}}, {"l1", {"p2"}}}, {"p4"}, "", "l0"});
   Belief b = Belief::weighted({{mixed, 0.3}, {other, 0.7}});
-  EXPECT_EQ(believedState(b), other);
-  TaskChoice c = chooseTask(lib, goal, model, b, {});
+  EXPECT_EQ(golog::believedState(b), other);
+  golog::TaskChoice c = chooseTask(lib, goal, model, b, {});
   // build p3 -> p1 is executable in the believed world only (in the other, p2
   // covers p1): its trace is listed, and its progress counts both worlds.
   std::string build =
@@ -97,7 +98,7 @@ TEST_F(ChooseTask, TracesComeFromTheMostProbableWorld) {
   auto it = std::find_if(c.instances.begin(), c.instances.end(),
                          [&](const auto& i) { return row(i) == build; });
   ASSERT_NE(it, c.instances.end());
-  TaskChoice alone = chooseTask(lib, goal, model, Belief::known(other), {});
+  golog::TaskChoice alone = chooseTask(lib, goal, model, Belief::known(other), {});
   auto solo = std::find_if(alone.instances.begin(), alone.instances.end(),
                            [&](const auto& i) { return row(i) == build; });
   ASSERT_NE(solo, alone.instances.end());

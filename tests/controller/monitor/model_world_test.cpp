@@ -12,7 +12,7 @@
 #include "controller/monitor/monitor.h"
 #include "tests/fixtures/paths.h"
 
-namespace pegaso::controller {
+namespace pegaso::monitor {
 namespace {
 
 struct Loop {
@@ -113,4 +113,4 @@ TEST(ModelWorld, ObservesEveryAtomOfTheTrueState) {
 }
 
 }  // namespace
-}  // namespace pegaso::controller
+}  // namespace pegaso::monitor

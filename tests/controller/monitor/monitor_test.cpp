@@ -14,7 +14,7 @@
 #include "controller/golog/parser.h"
 #include "tests/fixtures/paths.h"
 
-namespace pegaso::controller {
+namespace pegaso::monitor {
 namespace {
 
 // A world that records what it is told and shows the states it was given,
@@ -60,7 +60,7 @@ struct Fixture : ::testing::Test {
   }
   // The state every step of the chosen trace reaches when it succeeds.
   State ideal(const State& from) {
-    TaskChoice c = chooseTask(lib, goal, model, Belief::known(from), settings.choice);
+    golog::TaskChoice c = chooseTask(lib, goal, model, Belief::known(from), settings.choice);
     return c.chosen()->ideal;
   }
 };
@@ -94,7 +94,7 @@ TEST_F(Fixture, EveryInstanceRefusedStopsWithNoSafeTask) {
   RunResult r = run(w, initial);
   EXPECT_EQ(r.stop, StopReason::kNoSafeTask);
   ASSERT_FALSE(r.refused.empty());
-  for (const TaskInstance& i : r.refused) EXPECT_LT(i.ep, 0.99);
+  for (const golog::TaskInstance& i : r.refused) EXPECT_LT(i.ep, 0.99);
   EXPECT_TRUE(w.executed.empty());
 }
 
@@ -153,13 +153,13 @@ TEST_F(Fixture, AFallIsDiagnosedAndRecoverBringsThePayloadBackFirst) {
   // ready), and the robot then sees p2 on the ground.
   const State start =
       state(R"({"towers": {"l1": ["p1", "p2"], "l2": ["p4", "p5", "p6"], "l3": ["p3"]}})");
-  TaskChoice first = chooseTask(lib, goal, model, Belief::known(start), settings.choice);
+  golog::TaskChoice first = chooseTask(lib, goal, model, Belief::known(start), settings.choice);
   ASSERT_EQ(first.chosen()->task, "unstack");
   ASSERT_EQ(toString(d, first.chosen()->trace[0]), "goTo(p2)");
   const State fallen = state(R"({"towers": {"l1": ["p1"], "l2": ["p4", "p5", "p6"], "l3": ["p3"]},
                                  "ground": ["p2"], "ee": "lost"})");
   // Without recovery first, building p1 onto p3 would come before p2.
-  TaskChoice then = chooseTask(lib, goal, model, Belief::known(fallen), settings.choice);
+  golog::TaskChoice then = chooseTask(lib, goal, model, Belief::known(fallen), settings.choice);
   ASSERT_EQ(then.chosen()->task, "build");
   settings.max_tasks = 2;
   ScriptedWorld w(d, {fallen, start});
@@ -256,4 +256,4 @@ TEST(StopReason, HasTheReportsNames) {
 }
 
 }  // namespace
-}  // namespace pegaso::controller
+}  // namespace pegaso::monitor

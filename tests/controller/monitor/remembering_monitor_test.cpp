@@ -15,7 +15,7 @@
 #include "controller/monitor/monitor.h"
 #include "tests/fixtures/paths.h"
 
-namespace pegaso::controller {
+namespace pegaso::monitor {
 namespace {
 
 // A double, every bit of it.
@@ -26,9 +26,9 @@ std::string exact(double v) {
 }
 
 // The instances' names, traces, EP and progress, one line each.
-std::string rows(const Domain& d, const std::vector<TaskInstance>& v) {
+std::string rows(const Domain& d, const std::vector<golog::TaskInstance>& v) {
   std::string out;
-  for (const TaskInstance& i : v)
+  for (const golog::TaskInstance& i : v)
     out += i.task + " " + toString(d, i.trace) + " " + exact(i.ep) + " " + exact(i.progress) +
            (i.safe ? "\n" : " unsafe\n");
   return out;
@@ -92,4 +92,4 @@ INSTANTIATE_TEST_SUITE_P(Shipped, RememberingMonitor,
                                             ::testing::Bool()));
 
 }  // namespace
-}  // namespace pegaso::controller
+}  // namespace pegaso::monitor

@@ -16,7 +16,7 @@
 #include "tests/fixtures/closed_loop.h"
 #include "tests/fixtures/paths.h"
 
-namespace pegaso::controller {
+namespace pegaso::monitor {
 namespace {
 
 // A world that shows scripted percepts, one list a look, and counts the looks.
@@ -57,7 +57,7 @@ struct SecondLook : ::testing::Test, fixtures::ClosedLoop {
   }
   // The first task's trace (goTo(p3); grasp(p3); moveTo(p3,l3); goTo(l0))
   // and the state it reaches when every step succeeds: the truth here.
-  TaskInstance first =
+  golog::TaskInstance first =
       *chooseTask(lib, goal, model, Belief::known(initial), settings.choice).chosen();
   PlaceId p3 = *d.find("p3"), l3 = *d.find("l3");
 
@@ -277,4 +277,4 @@ TEST_F(SecondLook, TheMemoryKeepsEachLooksPercepts) {
 }
 
 }  // namespace
-}  // namespace pegaso::controller
+}  // namespace pegaso::monitor

@@ -12,7 +12,7 @@
 #include "bench/scenario/yaml.h"
 #include "tests/fixtures/paths.h"
 
-namespace pegaso::controller {
+namespace pegaso::monitor {
 namespace {
 
 TEST(Mismatch, NamesThePayloadsThatDifferOrMovedUnexplained) {
@@ -54,4 +54,4 @@ TEST(StageSeconds, AddAndSubtractStageByStage) {
 }
 
 }  // namespace
-}  // namespace pegaso::controller
+}  // namespace pegaso::monitor

@@ -12,7 +12,7 @@
 #include "sim/arm_geometry.h"
 #include "tests/fixtures/world.h"
 
-namespace pegaso::controller {
+namespace pegaso::planner {
 namespace {
 
 class IkTest : public ::testing::Test {
@@ -146,4 +146,4 @@ TEST(RotationError, IsTheRotationVectorFromOneFrameToTheOther) {
 }
 
 }  // namespace
-}  // namespace pegaso::controller
+}  // namespace pegaso::planner

@@ -12,7 +12,7 @@
 #include "sim/world.h"
 #include "tests/fixtures/world.h"
 
-namespace pegaso::controller {
+namespace pegaso::planner {
 namespace {
 
 class KinematicsTest : public ::testing::Test {
@@ -144,4 +144,4 @@ TEST(Trajectory, StopShortAndReturnRetracesThePath) {
 }
 
 }  // namespace
-}  // namespace pegaso::controller
+}  // namespace pegaso::planner

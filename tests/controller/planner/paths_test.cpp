@@ -10,7 +10,7 @@
 #include "sim/world.h"
 #include "tests/fixtures/world.h"
 
-namespace pegaso::controller {
+namespace pegaso::planner {
 namespace {
 
 class PathsTest : public ::testing::Test {
@@ -145,4 +145,4 @@ TEST_F(PathsTest, LostPathEndsAtNoPlace) {
 }
 
 }  // namespace
-}  // namespace pegaso::controller
+}  // namespace pegaso::planner
