@@ -1,3 +1,4 @@
-# The Monte Carlo over the closed loop: any controller::World, built per run
-# by a factory the caller gives (the physics world plugs in from bench/).
+# The Monte Carlo over the closed loop (bench/loop/): any monitor::World,
+# built per run by a factory the caller gives (the physics world's from
+# bench/physics/).
 pegaso_library(mc loop monitor scenario golog reasoning nlohmann_json::nlohmann_json Threads::Threads)
