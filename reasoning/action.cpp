@@ -95,7 +95,8 @@ bool poss(const Domain& d, const State& s, const Action& a) {
     case ActionType::kMoveTo:
       if (!d.isPayload(a.x) || s.holding() != a.x || a.y == a.x) return false;
       if (!d.isLandmark(a.y) && !(d.isPayload(a.y) && s.onPallet(d, a.y))) return false;
-      return s.clear(a.y);
+      // Nothing rests on a sphere or an ellipsoid.
+      return d.flatTop(a.y) && s.clear(a.y);
   }
   return false;
 }

@@ -5,10 +5,15 @@
 namespace pegaso {
 
 Domain::Domain(std::vector<std::string> payloads, std::vector<std::string> landmarks,
-               std::vector<Rgb> colors)
-    : payloads_(std::move(payloads)), landmarks_(std::move(landmarks)), colors_(std::move(colors)) {
+               std::vector<Rgb> colors, std::vector<bool> flat_tops)
+    : payloads_(std::move(payloads)),
+      landmarks_(std::move(landmarks)),
+      colors_(std::move(colors)),
+      flat_tops_(std::move(flat_tops)) {
   if (!colors_.empty() && colors_.size() != payloads_.size())
     throw std::logic_error("Domain: one colour per payload");
+  if (!flat_tops_.empty() && flat_tops_.size() != payloads_.size())
+    throw std::logic_error("Domain: one flat-top flag per payload");
   names_ = payloads_;
   names_.insert(names_.end(), landmarks_.begin(), landmarks_.end());
   names_.insert(names_.end(), {"l0", "ground", "lost"});
@@ -17,12 +22,14 @@ Domain::Domain(std::vector<std::string> payloads, std::vector<std::string> landm
 Domain Domain::fromScenario(const Scenario& s) {
   std::vector<std::string> p, l;
   std::vector<Rgb> c;
+  std::vector<bool> flat;
   for (auto& x : s.payloads) {
     p.push_back(x.name);
     c.push_back(x.color);
+    flat.push_back(hasFlatTop(x.shape));
   }
   for (auto& x : s.landmarks) l.push_back(x.name);
-  return Domain(std::move(p), std::move(l), std::move(c));
+  return Domain(std::move(p), std::move(l), std::move(c), std::move(flat));
 }
 
 std::optional<PlaceId> Domain::find(const std::string& name) const {
@@ -35,6 +42,12 @@ bool Domain::sameColor(PlaceId x, PlaceId y) const {
   if (!isPayload(x) || !isPayload(y)) return false;
   if (colors_.empty()) return false;
   return colors_[x] == colors_[y];
+}
+
+bool Domain::flatTop(PlaceId y) const {
+  if (isLandmark(y)) return true;
+  if (!isPayload(y)) return false;
+  return flat_tops_.empty() || flat_tops_[y];
 }
 
 }  // namespace pegaso

@@ -16,9 +16,12 @@ using PlaceId = int;
 class Domain {
  public:
   Domain() = default;
-  // Payload and landmark names, in scenario order; colours name sameColor.
+  // Payload and landmark names, in scenario order; colours name sameColor;
+  // flat_tops says per payload whether something may rest on it (empty:
+  // every payload has a flat top).
   Domain(std::vector<std::string> payloads, std::vector<std::string> landmarks,
-         std::vector<Rgb> colors = {});
+         std::vector<Rgb> colors = {}, std::vector<bool> flat_tops = {});
+  // Colours and flat tops from the payloads' descriptions (hasFlatTop).
   static Domain fromScenario(const Scenario& s);
 
   int numPayloads() const { return static_cast<int>(payloads_.size()); }
@@ -38,10 +41,14 @@ class Domain {
   std::optional<PlaceId> find(const std::string& name) const;
 
   bool sameColor(PlaceId x, PlaceId y) const;
+  // Whether a payload may be put on y: a landmark, or a payload whose top
+  // is flat (a static fact of its shape: docs/theory.md, "Control actions").
+  bool flatTop(PlaceId y) const;
 
  private:
   std::vector<std::string> payloads_, landmarks_, names_;
   std::vector<Rgb> colors_;
+  std::vector<bool> flat_tops_;
 };
 
 }  // namespace pegaso

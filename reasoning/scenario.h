@@ -15,6 +15,9 @@
 namespace pegaso {
 
 enum class Shape { kBox, kCylinder, kSphere, kEllipsoid };
+// Whether a payload of this shape has a flat top something may rest on:
+// box and cylinder do, sphere and ellipsoid do not.
+constexpr bool hasFlatTop(Shape s) { return s == Shape::kBox || s == Shape::kCylinder; }
 
 struct Rgb {
   double r = 0, g = 0, b = 0;

@@ -4,7 +4,12 @@
 // no payload moved that the outcome does not name, and no realisation
 // mismatch is recorded. kRuns seeded plans per scenario (seeds 1000 on), 6
 // to 10 actions each, most of them possible in the state the plan expects to
-// reach.
+// reach. The same on the scenes of round payloads (round_scenes.h), kRoundRuns
+// plans each: spheres and ellipsoids on tower tops, alone on landmarks and on
+// the ground stay put while the arm works beside them, and moveTo onto one is
+// a forced failure. Measured with 400 plans a round scene: 0 mismatches
+// (round_towers 3205 actions, 77 falls, 33 shifts; round_lone 3205 actions,
+// 88 falls, 25 shifts).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -16,12 +21,14 @@
 
 #include "bench/physics/acting.h"
 #include "bench/scenario/yaml.h"
+#include "tests/bench/physics/round_scenes.h"
 #include "tests/fixtures/world.h"
 
 namespace pegaso::physics {
 namespace {
 
 constexpr int kRuns = 80;
+constexpr int kRoundRuns = 40;
 
 // Every scenarios/*.yaml, by file name.
 std::vector<std::string> shippedFiles() {
@@ -34,8 +41,12 @@ std::vector<std::string> shippedFiles() {
 // The scenario with every action's success probability 0.5 (no per-object
 // override), injected as believed; a failed grasp shifts its payload three
 // times as often as by default, so that shifts happen too.
-ScenarioFile evenOdds(const std::string& file) {
-  ScenarioFile s = loadScenario(fixtures::shippedScenarioPath(file));
+// A round scene is named by its name alone, a shipped one by its file.
+bool isRound(const std::string& param) { return param.find(".yaml") == std::string::npos; }
+
+ScenarioFile evenOdds(const std::string& param) {
+  ScenarioFile s = isRound(param) ? testing::roundScene(param)
+                                  : loadScenario(fixtures::shippedScenarioPath(param));
   for (SuccessSpec* p : {&s.model.goTo, &s.model.grasp, &s.model.moveTo}) *p = {0.5, {}};
   s.model.shift_after_grasp = 0.3;
   s.injection.reset();
@@ -77,7 +88,8 @@ TEST_P(RandomPlans, PhysicsFollowsTheTrueHistoryAndNothingElseMoves) {
   const std::vector<Action> all = everyAction(d);
   std::map<ExogenousType, int> nature;
   int actions = 0, failures = 0;
-  for (int run = 0; run < kRuns; ++run) {
+  const int runs = isRound(GetParam()) ? kRoundRuns : kRuns;
+  for (int run = 0; run < runs; ++run) {
     const uint64_t seed = 1000 + run;
     fixtures::SettledWorld shipped(s, seed);
     sim::World& w = shipped.world;
@@ -103,7 +115,7 @@ TEST_P(RandomPlans, PhysicsFollowsTheTrueHistoryAndNothingElseMoves) {
     }
     EXPECT_TRUE(actor.mismatches().empty()) << "seed " << seed << ": " << plan;
   }
-  std::cout << s.name << ": " << kRuns << " plans, " << actions << " actions, " << failures
+  std::cout << s.name << ": " << runs << " plans, " << actions << " actions, " << failures
             << " failures, " << nature[ExogenousType::kSlip] << " slips, "
             << nature[ExogenousType::kFall] << " falls, " << nature[ExogenousType::kShift]
             << " shifts\n";
@@ -118,6 +130,15 @@ INSTANTIATE_TEST_SUITE_P(Shipped, RandomPlans, ::testing::ValuesIn(shippedFiles(
                          [](const auto& info) {
                            return std::filesystem::path(info.param).stem().string();
                          });
+
+std::vector<std::string> roundSceneNames() {
+  std::vector<std::string> out;
+  for (const auto& scene : testing::roundSceneTexts()) out.push_back(scene.first);
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Round, RandomPlans, ::testing::ValuesIn(roundSceneNames()),
+                         [](const auto& info) { return info.param; });
 
 }  // namespace
 }  // namespace pegaso::physics

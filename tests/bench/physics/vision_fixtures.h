@@ -104,12 +104,8 @@ inline std::vector<std::filesystem::path> shippedScenarios() {
   return out;
 }
 
-// Every geon, payload colours of several names (white among them), and one
-// colour on two geometries of different heights stacked.
-inline ScenarioFile geonScenario() {
-  return loadScenarioText(R"(
-name: geons
-world:
+// The express pallet and its five landmarks, up to the payloads' list.
+inline constexpr const char* kFiveLandmarksWorld = R"(world:
   pallet: {at: [0.50, 0.00], size: [0.70, 0.60]}
   landmarks:
     - {name: l1, at: [0.40, -0.20]}
@@ -118,6 +114,12 @@ world:
     - {name: l4, at: [0.60, -0.10]}
     - {name: l5, at: [0.60,  0.10]}
   payloads:
+)";
+
+// Every geon, payload colours of several names (white among them), and one
+// colour on two geometries of different heights stacked.
+inline ScenarioFile geonScenario() {
+  return loadScenarioText(std::string("name: geons\n") + kFiveLandmarksWorld + R"(
     - {name: p1, shape: sphere,    size: [0.025],               color: green,   mass: 0.2}
     - {name: p2, shape: ellipsoid, size: [0.035, 0.025, 0.02],  color: yellow,  mass: 0.2}
     - {name: p3, shape: box,       size: [0.03, 0.02, 0.015],   color: magenta, mass: 0.2}
