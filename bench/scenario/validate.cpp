@@ -30,6 +30,7 @@ class Validator {
     initial();
     if (!src_.goal.empty()) goal();
     successKeys();
+    validateArmLimits(s_, src_);
   }
 
  private:
@@ -108,6 +109,18 @@ class Validator {
                        significant(slot.size[0], 6) + ", " + significant(slot.size[1], 6) + "]");
   }
 
+  // Nothing may rest on a sphere or an ellipsoid (docs/theory.md, "Control actions").
+  void flatSupports(const WrittenTower& t, const char* what) const {
+    for (size_t i = 1; i < t.payloads.size(); ++i) {
+      const PayloadSpec& below = *s_.payload(t.payloads[i - 1].name);
+      if (hasFlatTop(below.shape)) continue;
+      fail(t.payloads[i].line,
+           std::string(what) + " on " + t.support.name + " puts " + t.payloads[i].name + " on " +
+               below.name + (below.shape == Shape::kSphere ? ", a sphere" : ", an ellipsoid") +
+               ": nothing may rest on a sphere or an ellipsoid");
+    }
+  }
+
   void supportIsLandmark(const Named& support, const char* what) const {
     if (isLandmark(support.name)) return;
     std::string why = isPayload(support.name) ? " is a payload" : " is not a landmark";
@@ -149,6 +162,7 @@ class Validator {
         place(p, "initial tower");
         fits(p, t.support.name);
       }
+      flatSupports(t, "initial tower");
     }
     for (const auto& p : src_.ground) place(p, "initial ground");
     for (const auto& p : s_.payloads)
@@ -192,8 +206,10 @@ class Validator {
         fail(a.x.line,
              "goal: payload " + a.x.name + " appears twice (first at " + at(it->second) + ")");
     }
-    for (const auto& t : src_.goal)
+    for (const auto& t : src_.goal) {
       for (const auto& p : t.payloads) fits(p, t.support.name);
+      flatSupports(t, "goal tower");
+    }
     s_.goal_towers = ordered(src_.goal);
   }
 

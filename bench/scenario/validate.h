@@ -47,4 +47,9 @@ struct ScenarioSource {
 // initial towers dropped). Throws InputError at the offending line.
 void validateScenario(Scenario& s, const ScenarioSource& src);
 
+// What the arm can do (sim/arm_geometry.h): payload mass and half-sizes,
+// landmark spacing, the worst-case stack at every landmark. Run by
+// validateScenario once the towers are filled in.
+void validateArmLimits(const Scenario& s, const ScenarioSource& src);
+
 }  // namespace pegaso

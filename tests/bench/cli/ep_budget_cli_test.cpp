@@ -23,18 +23,19 @@ using ::testing::StartsWith;
 
 constexpr int kPayloads = 32, kLandmarks = 12, kTowers = 6;
 
-// 32 payloads in six towers on l1..l6 of a 4 x 3 grid of landmarks.
+// 32 payloads in six towers on l1..l6 of a 4 x 3 grid of landmarks, 0.15 m apart.
 std::string bigScenario() {
   std::string y =
-      "name: big\nworld:\n  pallet: {at: [0.45, 0.00], size: [0.50, 0.60]}\n"
+      "name: big\nworld:\n  pallet: {at: [0.525, 0.00], size: [0.65, 0.60]}\n"
       "  landmarks:\n";
   for (int i = 0; i < kLandmarks; ++i)
     y += "    - {name: l" + std::to_string(i + 1) + ", at: [" +
-         std::to_string(0.3 + 0.1 * (i / 3)) + ", " + std::to_string(-0.2 + 0.2 * (i % 3)) + "]}\n";
+         std::to_string(0.3 + 0.15 * (i / 3)) + ", " + std::to_string(-0.2 + 0.2 * (i % 3)) +
+         "]}\n";
   y += "  payloads:\n";
   for (int p = 0; p < kPayloads; ++p)
     y += "    - {name: p" + std::to_string(p + 1) +
-         ", shape: box, size: [0.02, 0.02, 0.02], color: " + (p % 2 ? "red" : "blue") + "}\n";
+         ", shape: box, size: [0.015, 0.015, 0.015], color: " + (p % 2 ? "red" : "blue") + "}\n";
   y += "initial:\n";
   for (int t = 0; t < kTowers; ++t) {
     y += "  l" + std::to_string(t + 1) + ": [";
@@ -42,7 +43,7 @@ std::string bigScenario() {
       y += (p == t ? "p" : ", p") + std::to_string(p + 1);
     y += "]\n";
   }
-  return y + "goal:\n  towers: {l7: [p1]}\ntasks: " + PEGASO_SOURCE_DIR +
+  return y + "goal:\n  towers: {l7: [p31]}\ntasks: " + PEGASO_SOURCE_DIR +
          "/scenarios/tasks/express_pallet.golog\n";
 }
 

@@ -1,0 +1,149 @@
+// What the loader accepts, physics can do: each limit of sim/arm_geometry.h
+// acted out at the limit, every success probability 1 (as `pegaso exec`
+// acts, the planner, the executor and the truth check). A plan passes when
+// every motion planned and no realisation mismatch was recorded. The
+// failure points in the comments were measured the same way, past the
+// limits (scenarios the loader refuses, built here in code).
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "bench/physics/acting.h"
+#include "sim/arm_geometry.h"
+#include "tests/fixtures/world.h"
+
+namespace pegaso::physics {
+namespace {
+
+struct Spot {
+  const char* name;
+  double x, y, half = 0.04;
+};
+
+PayloadSpec payload(const std::string& name, Shape shape, std::array<double, 3> size,
+                    double mass = 0.2) {
+  PayloadSpec p;
+  p.name = name;
+  p.shape = shape;
+  p.size = size;
+  p.mass = mass;
+  p.color = {0.2 + 0.1 * (name.size() % 5), 0.3, 0.8};
+  return p;
+}
+
+ScenarioFile scene(const std::vector<Spot>& spots, std::vector<PayloadSpec> payloads,
+                   std::vector<Tower> towers, PalletSpec pallet = {{0.49, 0.0}, {0.8, 0.9}}) {
+  ScenarioFile s;
+  s.name = "limits";
+  s.pallet = pallet;
+  for (const Spot& l : spots) s.landmarks.push_back({l.name, {l.x, l.y}, {l.half, l.half}});
+  s.payloads = std::move(payloads);
+  s.initial_towers = std::move(towers);
+  return s;
+}
+
+// Acts the plan out; "" when every motion planned and nothing mismatched,
+// else the first action that did not.
+std::string act(const ScenarioFile& s, const std::string& plan) {
+  fixtures::SettledWorld world(s, 1);
+  const Domain d = Domain::fromScenario(world.s);
+  ModelSpec certain;
+  for (SuccessSpec* p : {&certain.goTo, &certain.grasp, &certain.moveTo}) *p = {1.0, {}};
+  Actor actor(world.s, world.world, 1, FailureModel::fromSpec(d, certain));
+  for (const Action& a : parsePlan(d, plan.substr(0, plan.rfind(';')))) {
+    const ActionReport r = actor.execute(a);
+    if (!r.planned || r.mismatch()) return toString(d, a);
+  }
+  return "";
+}
+
+// goTo(x); grasp(x); moveTo(x, y); goTo(l0).
+std::string carry(const std::string& x, const std::string& y) {
+  return "goTo(" + x + "); grasp(" + x + "); moveTo(" + x + "," + y + "); goTo(l0); ";
+}
+
+const std::array<double, 3> kBox{0.025, 0.025, 0.025};
+
+// Landmarks spanning the reach: both ends (0.15 and 0.80 m), straight out
+// and at 30 degrees, and between.
+TEST(ArmLimits, APayloadAtTheMassLimitIsCarriedToEveryLandmark) {
+  // Measured: 3.4 kg is carried everywhere; 3.6 kg lands off l4 (0.80 m at
+  // 30 degrees); 5 kg finds no path from the first moveTo on.
+  const ScenarioFile s =
+      scene({{"l1", 0.13, -0.075},
+             {"l2", 0.80, 0.0},
+             {"l3", 0.45, 0.0},
+             {"l4", 0.692, 0.4},
+             {"l5", 0.13, 0.075},
+             {"l6", 0.30, -0.35}},
+            {payload("p1", Shape::kBox, kBox, sim::kMaxPayloadMass)}, {{"l3", {"p1"}}});
+  std::string plan;
+  for (const char* l : {"l1", "l2", "l4", "l5", "l6", "l3"}) plan += carry("p1", l);
+  EXPECT_EQ(act(s, plan), "");
+}
+
+// Two of one shape and size: one carried to l3, the other onto it (flat tops
+// only), then to l1.
+std::string sizePlan(Shape shape, double h) {
+  const double half = std::max(0.04, h + 0.01);
+  const std::array<double, 3> size = shape == Shape::kSphere      ? std::array{h, 0.0, 0.0}
+                                     : shape == Shape::kCylinder  ? std::array{h, h, 0.0}
+                                     : shape == Shape::kEllipsoid ? std::array{h, h, 0.8 * h}
+                                                                  : std::array{h, h, h};
+  const ScenarioFile s =
+      scene({{"l1", 0.35, -0.3, half}, {"l2", 0.35, 0.3, half}, {"l3", 0.66, 0.0, half}},
+            {payload("p1", shape, size), payload("p2", shape, size)},
+            {{"l1", {"p1"}}, {"l2", {"p2"}}}, {{0.55, 0.0}, {0.8, 0.9}});
+  std::string plan = carry("p1", "l3");
+  if (hasFlatTop(shape)) plan += carry("p2", "p1");
+  return act(s, plan + carry("p2", "l1"));
+}
+
+TEST(ArmLimits, PayloadsAtTheSizeLimitsAreGraspedStackedAndPlaced) {
+  for (Shape shape : {Shape::kBox, Shape::kCylinder, Shape::kSphere, Shape::kEllipsoid}) {
+    const int k = static_cast<int>(shape);
+    EXPECT_EQ(sizePlan(shape, sim::kMinHalfSize[k]), "") << shapeName(shape) << " smallest";
+    EXPECT_EQ(sizePlan(shape, sim::kMaxHalfSize[k]), "") << shapeName(shape) << " largest";
+  }
+}
+
+TEST(ArmLimits, NeighboursAtTheSpacingLimitBothPlan) {
+  // Radially, at 0.45 m: a tower of four 5 cm boxes on the inner landmark,
+  // a fifth box put on the bare outer one and taken back; at 13 cm no path.
+  const double d = sim::kLandmarkSpacing;
+  std::vector<PayloadSpec> boxes;
+  for (const char* p : {"p1", "p2", "p3", "p4", "p5"})
+    boxes.push_back(payload(p, Shape::kBox, kBox));
+  const ScenarioFile s =
+      scene({{"l1", 0.45 - d / 2, 0.05}, {"l2", 0.45 + d / 2, 0.05}, {"l3", 0.45, -0.33}}, boxes,
+            {{"l1", {"p1", "p2", "p3", "p4"}}, {"l3", {"p5"}}}, {{0.5, 0.0}, {0.7, 0.8}});
+  EXPECT_EQ(act(s, carry("p5", "l2") + carry("p5", "l3")), "");
+  // Towers of two on both, tangentially: onto each top.
+  const ScenarioFile both =
+      scene({{"l1", 0.45, -d / 2}, {"l2", 0.45, d / 2}, {"l3", 0.45, -0.33}}, boxes,
+            {{"l1", {"p1", "p2"}}, {"l2", {"p3", "p4"}}, {"l3", {"p5"}}}, {{0.5, 0.0}, {0.7, 0.8}});
+  EXPECT_EQ(act(both, carry("p5", "p2") + carry("p5", "p4") + carry("p5", "l3")), "");
+}
+
+// A tower of 5 cm boxes on l1 at (x, y) with one more put on its top and taken off.
+std::string stackPlan(double x, double y, double stack) {
+  const int n = static_cast<int>(std::lround(stack / 0.05)) - 1;
+  std::vector<PayloadSpec> boxes;
+  Tower tower{"l1", {}};
+  for (int i = 1; i <= n + 1; ++i) {
+    boxes.push_back(payload("p" + std::to_string(i), Shape::kBox, kBox));
+    if (i <= n) tower.second.push_back("p" + std::to_string(i));
+  }
+  const std::string top = "p" + std::to_string(n), last = "p" + std::to_string(n + 1);
+  const ScenarioFile s = scene({{"l1", x, y}, {"l2", 0.45, -0.25}}, boxes, {tower, {"l2", {last}}});
+  return act(s, carry(last, top) + carry(last, "l2"));
+}
+
+TEST(ArmLimits, TheHighestStackIsPlacedAtBothEndsOfTheReach) {
+  // Measured: 0.25 m fails at the near end (0.15 m), 0.40 m at the far end.
+  EXPECT_EQ(stackPlan(0.13, 0.075, sim::maxStackAt(0.15)), "");
+  EXPECT_EQ(stackPlan(0.80, 0.0, sim::maxStackAt(0.80)), "");
+}
+
+}  // namespace
+}  // namespace pegaso::physics
