@@ -7,6 +7,7 @@
 
 #include "bench/cli/command.h"
 #include "bench/scenario/yaml.h"
+#include "reasoning/action.h"
 
 namespace pegaso::cli {
 namespace {
@@ -27,6 +28,28 @@ std::string count(size_t n, const std::string& what) {
   return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
 }
 
+// What the loader proved: the shortest sequence of tasks to the goal when every
+// action succeeds, or that the search gave up (docs/scenario-format.md).
+nlohmann::json reachJson(const ScenarioFile& s) {
+  const Domain d = Domain::fromScenario(s);
+  nlohmann::json tasks = nlohmann::json::array();
+  for (const golog::IdealTask& t : s.reach.tasks)
+    tasks.push_back({{"task", t.task},
+                     {"trace", toString(d, t.trace)},
+                     {"after", nlohmann::json::parse(t.after.toString(d))}});
+  bool proven = s.reach.verdict == golog::Reach::kReached;
+  return {{"proven", proven}, {"states", s.reach.states}, {"tasks", tasks}};
+}
+
+std::string reachText(const ScenarioFile& s) {
+  if (s.reach.verdict != golog::Reach::kReached)
+    return "goal: reaching it is unproven (the search gave up after " +
+           count(static_cast<size_t>(s.reach.states), "state") + ")";
+  return "goal: reached in " + count(s.reach.tasks.size(), "task") +
+         " when every action succeeds (" + count(static_cast<size_t>(s.reach.states), "state") +
+         " searched)";
+}
+
 std::string summary(const ScenarioFile& s, bool json) {
   if (json) {
     nlohmann::json j;
@@ -42,6 +65,7 @@ std::string summary(const ScenarioFile& s, bool json) {
     else
       j["goal"] = {{"formula", s.goal_formula}};
     j["tasks"] = s.tasks_path;
+    j["reach"] = reachJson(s);
     return j.dump() + "\n";
   }
   std::string goal = s.goal_formula.empty() ? count(s.goal_towers.size(), "tower")
@@ -50,7 +74,7 @@ std::string summary(const ScenarioFile& s, bool json) {
          count(s.landmarks.size(), "landmark") +
          "; initial: " + count(s.initial_towers.size(), "tower") + ", " +
          std::to_string(s.initial_ground.size()) + " on ground; goal: " + goal +
-         "; tasks: " + s.tasks_path + "\nOK\n";
+         "; tasks: " + s.tasks_path + "\n" + reachText(s) + "\nOK\n";
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "controller/golog/reachability.h"
 #include "controller/golog/settings.h"
 #include "reasoning/scenario.h"
 #include "reasoning/sensor_model.h"
@@ -28,6 +29,9 @@ struct ScenarioFile : Scenario {
   golog::ControllerSpec controller;
   VisionSpec vision;
   sim::SimSpec sim;
+  // What the loader proved of the goal under ideal outcomes (docs/scenario-format.md,
+  // "Reaching the goal"): reached, with the shortest sequence of tasks, or unproven.
+  golog::Reachability reach;
   bool operator==(const ScenarioFile&) const = default;
 };
 

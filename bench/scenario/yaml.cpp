@@ -133,6 +133,7 @@ class Parser {
     validateScenario(s_, src_);
     validateTaskFile(s_, tasks_line);
     if (!s_.goal_formula.empty()) validateGoalFormula(s_, formula_at_);
+    validateGoalReachable(s_, goal_line_);
     return std::move(s_);
   }
 
@@ -240,6 +241,7 @@ class Parser {
   }
 
   void goal(const Field& f) {
+    goal_line_ = f.line();
     auto e = f.entries({"towers", "formula"}, {});
     auto* t = find(e, "towers");
     auto* formula = find(e, "formula");
@@ -406,6 +408,7 @@ class Parser {
   ScenarioFile s_;
   ScenarioSource src_;
   std::pair<int, int> formula_at_{1, 1};  // where goal.formula's text starts
+  int goal_line_ = 1;                     // the line of the goal key
 };
 
 // Where `text` stops being UTF-8, YAML's encoding (line, column), or nullopt

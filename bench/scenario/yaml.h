@@ -28,4 +28,9 @@ void validateTaskFile(const Scenario& s, int line);
 // starts in the scenario file (line, column), for the message.
 void validateGoalFormula(const Scenario& s, std::pair<int, int> text_start);
 
+// The goal under ideal outcomes (docs/scenario-format.md, "Reaching the goal"): s.reach,
+// or an InputError at the goal's line (goal_line) when the task library cannot reach it.
+// A search that runs out of budget first writes a one-line warning to stderr.
+void validateGoalReachable(ScenarioFile& s, int goal_line);
+
 }  // namespace pegaso

@@ -188,8 +188,14 @@ TEST(RunCommand, StopReasonsAreResults) {
   EXPECT_THAT(j["stop_detail"].get<std::string>(),
               HasSubstr("the best, " + j["refused"][0]["task"].get<std::string>()));
   EXPECT_FALSE(j["goal_reached"]);
-  // The task bound: exactly that many tasks.
-  j = runReport(dir / "b", "--world model", scenarioWith(dir, "controller: {max_tasks: 2}"));
+  // The task bound: exactly that many tasks, after a warning that the goal
+  // needs more (docs/scenario-format.md, "Reaching the goal").
+  Result r = pegaso("run " + shellQuote(scenarioWith(dir, "controller: {max_tasks: 2}")) +
+                    " --world model --out " + shellQuote((dir / "b").string()));
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("warning: the tasks of"));
+  EXPECT_THAT(r.err, HasSubstr("no sequence of at most 2 tasks (controller.max_tasks)"));
+  j = json::parse(readAll(dir / "b" / "report.json"));
   expectConsistent(j);
   EXPECT_EQ(j["stop_reason"], "max_tasks");
   EXPECT_EQ(j["tasks"].size(), 2u);

@@ -139,7 +139,7 @@ goal: {towers: {l2: [p2, p1]}}
 
 TEST(ScenarioYaml, GoalFormulaIsStoredAsWritten) {
   ScenarioFile s = load(R"(
-initial: {l1: [p1, p2], l3: [p4], ground: [p3]}
+initial: {l1: [p1, p2], ground: [p3, p4]}
 goal: {formula: 'on(p1, l2) & on(p2, p1)'}
 )");
   EXPECT_EQ(s.goal_formula, "on(p1, l2) & on(p2, p1)");
@@ -244,7 +244,7 @@ TEST(ScenarioYaml, ResolvedFormRoundTripsWithEveryFeature) {
 name: every-feature
 description: "Colons: quotes \" and # hashes, all kept"
 seed: 18446744073709551615
-initial: {l1: [p1, p2], l3: [p4], ground: [p3]}
+initial: {l1: [p1, p2], ground: [p3, p4]}
 goal: {formula: 'on(p1, l2) & !holding(p3)'}
 model:
   success: {goTo: {default: 0.95, l0: 0.99}, grasp: {default: 0.9, p3: 0.7}, moveTo: 0.123456789}

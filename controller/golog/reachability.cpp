@@ -1,0 +1,153 @@
+#include "controller/golog/reachability.h"
+
+#include <deque>
+#include <unordered_map>
+
+#include "controller/golog/task_choice.h"
+
+namespace pegaso::golog {
+
+namespace {
+
+// A state met by the search: how it was reached (its parent's index, -1 for
+// the start) and its depth in tasks.
+struct Node {
+  State state;
+  int parent = -1;
+  int depth = 0;
+  IdealTask via;
+};
+
+bool parkingLeft(const Domain& d, const Goal& goal, const State& s) {
+  for (int j = 0; j < d.numLandmarks(); ++j) {
+    PlaceId l = d.landmark(j);
+    bool base = false;
+    for (int y = 0; y < d.numPayloads(); ++y) base = base || goal.goalOn(y, l);
+    if (!base && s.clear(l)) return true;
+  }
+  return false;
+}
+
+std::string deadEndWhy(const Domain& d, const Goal& goal, const State& s) {
+  if (s.holding() != State::kNone) return "no task of the library puts down " + d.name(s.holding());
+  if (!parkingLeft(d, goal, s)) return "no clear landmark that no goal tower needs, to park on";
+  return "no task of the library applies there";
+}
+
+class Search {
+ public:
+  Search(const Library& lib, const Goal& goal, const ReachLimits& limits)
+      : lib_(lib), goal_(goal), limits_(limits) {}
+
+  Reachability run(const State& initial) {
+    add(initial, -1, {});
+    for (size_t next = 0; next < nodes_.size(); ++next) {
+      if (goal_.holds(nodes_[next].state)) return reached(static_cast<int>(next));
+      if (nodes_[next].depth == limits_.max_tasks) {
+        cut_ = true;
+        continue;
+      }
+      if (!expand(static_cast<int>(next))) return base(Reach::kUnproven);
+    }
+    return stuck();
+  }
+
+ private:
+  // Adds the successors of node i; false once max_states is passed.
+  bool expand(int i) {
+    bool any = false;
+    for (int proc : lib_.tasks()) {
+      const std::string& name = lib_.procs()[proc].name;
+      Traces t = doProc(lib_, goal_, proc, {}, nodes_[i].state, limits_.limits);
+      for (Trace& tr : t.traces) {
+        any = true;
+        add(tr.final, i, IdealTask{name, std::move(tr.actions), tr.final});
+        if (static_cast<int>(nodes_.size()) > limits_.max_states) return false;
+      }
+    }
+    if (!any) dead_ends_.push_back(i);
+    return true;
+  }
+
+  void add(const State& s, int parent, IdealTask via) {
+    if (index_.count(s)) return;
+    index_.emplace(s, static_cast<int>(nodes_.size()));
+    int depth = parent < 0 ? 0 : nodes_[parent].depth + 1;
+    nodes_.push_back(Node{s, parent, depth, std::move(via)});
+  }
+
+  Reachability base(Reach v) const {
+    Reachability r;
+    r.verdict = v;
+    r.states = static_cast<int>(nodes_.size());
+    return r;
+  }
+
+  Reachability reached(int i) const {
+    Reachability r = base(Reach::kReached);
+    for (int n = i; nodes_[n].parent >= 0; n = nodes_[n].parent)
+      r.tasks.insert(r.tasks.begin(), nodes_[n].via);
+    return r;
+  }
+
+  // The state nearest the goal, dead ends first (where the library stops).
+  Reachability stuck() const {
+    Reachability r = base(cut_ ? Reach::kTooLong : Reach::kUnreachable);
+    const std::vector<int>& pool = dead_ends_.empty() ? all() : dead_ends_;
+    int best = pool.front(), best_good = -1;
+    for (int i : pool) {
+      int good = wellPlaced(lib_, goal_, nodes_[i].state);
+      if (good > best_good) best = i, best_good = good;
+    }
+    r.nearest = nodes_[best].state;
+    const Domain& d = lib_.domain();
+    if (cut_)
+      r.why = "no sequence of at most " + std::to_string(limits_.max_tasks) +
+              (limits_.max_tasks == 1 ? " task" : " tasks") + " (controller.max_tasks) reaches it";
+    else if (!dead_ends_.empty())
+      r.why = deadEndWhy(d, goal_, r.nearest);
+    else
+      r.why = "the library's tasks only lead back among the " + std::to_string(nodes_.size()) +
+              " states already met";
+    return r;
+  }
+
+  std::vector<int> all() const {
+    std::vector<int> v(nodes_.size());
+    for (size_t i = 0; i < v.size(); ++i) v[i] = static_cast<int>(i);
+    return v;
+  }
+
+  const Library& lib_;
+  const Goal& goal_;
+  ReachLimits limits_;
+  std::vector<Node> nodes_;
+  std::unordered_map<State, int, StateHash> index_;
+  std::vector<int> dead_ends_;
+  bool cut_ = false;
+};
+
+}  // namespace
+
+Reachability searchGoal(const Library& lib, const Goal& goal, const State& initial,
+                        const ReachLimits& limits) {
+  return Search(lib, goal, limits).run(initial);
+}
+
+std::string towersText(const Domain& d, const State& s) {
+  Towers t = s.toTowers(d);
+  auto list = [](const std::vector<std::string>& v) {
+    std::string out = "[";
+    for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + v[i];
+    return out + "]";
+  };
+  std::string out;
+  for (auto& [l, stack] : t.towers)
+    if (!stack.empty()) out += (out.empty() ? "" : ", ") + l + ": " + list(stack);
+  if (!t.ground.empty())
+    out += (out.empty() ? "" : ", ") + std::string("ground: ") + list(t.ground);
+  if (!t.holding.empty()) out += (out.empty() ? "" : ", ") + std::string("holding: ") + t.holding;
+  return out.empty() ? "nothing on the pallet" : out;
+}
+
+}  // namespace pegaso::golog
