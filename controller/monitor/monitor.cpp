@@ -29,20 +29,16 @@ int badPositions(const Domain& d, const State& s) {
   return n;
 }
 
-// Recovery first: while a payload is in a bad position, the best safe
-// instance that brings one out of it (recover, or a task that takes it
-// straight to its goal place); otherwise, or when none does, the best safe
-// instance.
-const golog::TaskInstance* pick(const Domain& d, const golog::TaskChoice& c,
-                                const State& believed) {
+}  // namespace
+
+const golog::TaskInstance* pickTask(const Domain& d, const golog::TaskChoice& c,
+                                    const State& believed) {
   const int bad = badPositions(d, believed);
   if (bad > 0)
     for (const golog::TaskInstance& i : c.instances)
       if (i.safe && badPositions(d, i.ideal) < bad) return &i;
   return c.chosen();
 }
-
-}  // namespace
 
 const char* stopReasonName(StopReason r) {
   switch (r) {
@@ -244,7 +240,7 @@ RunResult Monitor::Impl::run(World& world, const State& initial,
     }
     const auto t0 = Clock::now();
     const std::shared_ptr<const golog::TaskChoice> choice = choices_.choose(believed);
-    const golog::TaskInstance* chosen = pick(domain_, *choice, believed);
+    const golog::TaskInstance* chosen = pickTask(domain_, *choice, believed);
     TaskRecord r;
     r.reasoning_seconds = secondsSince(t0);
     out.reasoning_seconds += r.reasoning_seconds;

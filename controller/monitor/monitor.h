@@ -69,6 +69,13 @@ struct TaskRecord {
 // Whether r looked again somewhere: a look numbered 2 or more.
 bool lookedAgain(const TaskRecord& r);
 
+// The monitor's choice among ranked instances. Recovery first: while a payload
+// is in a bad position, the best safe instance that brings one out of it
+// (recover, or a task that takes it straight to its goal place); otherwise, or
+// when none does, the best safe instance; null when there is none.
+const golog::TaskInstance* pickTask(const Domain& d, const golog::TaskChoice& c,
+                                    const State& believed);
+
 struct RunResult {
   StopReason stop = StopReason::kGoal;
   std::string fault;  // the WorldFault's message, for kSimFault

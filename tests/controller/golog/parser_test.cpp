@@ -95,7 +95,8 @@ TEST(GologParser, ShippedLibraryParsesWithItsTasksInOrder) {
       std::string(PEGASO_SOURCE_DIR) + "/scenarios/tasks/express_pallet.golog", world(6, 5));
   std::vector<std::string> names;
   for (int t : lib.tasks()) names.push_back(lib.procs()[t].name);
-  EXPECT_EQ(names, (std::vector<std::string>{"unstack", "found", "build", "putDown", "recover"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"unstack", "found", "build", "putDown", "recover",
+                                             "clearPlace", "clearWay", "pile"}));
   EXPECT_GE(lib.findPred("goodTower"), 0);
   EXPECT_GE(lib.findPred("goalBase"), 0);
 }

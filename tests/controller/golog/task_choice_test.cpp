@@ -43,9 +43,11 @@ TEST_F(ChooseTask, RanksByExpectedProgressThenEpThenTaskAndTraceOrder) {
                                      ", " + y + "); goTo(l0)")));
   };
   EXPECT_EQ(rows, (std::vector<std::string>{
-                      four("found", "p2", "l4"),    // lays a goal base
-                      four("unstack", "p2", "l5"),  // a failed grasp may shift p2 onto l4
-                      four("recover", "p4", "l3"),  // the rest tie: task order, trace order
+                      four("found", "p2", "l4"),     // lays a goal base
+                      four("unstack", "p2", "l5"),   // a failed grasp may shift p2 onto l4
+                      four("clearWay", "p2", "l5"),  // the same trace: task order
+                      four("pile", "p2", "p3"),      // so may this one's
+                      four("recover", "p4", "l3"),   // the rest tie: task order, trace order
 
                       four("recover", "p4", "l4"),
                       four("recover", "p4", "l5"),
@@ -64,14 +66,15 @@ TEST_F(ChooseTask, ProgressAndEpByHand) {
   // unstack p2 -> l5 places p2 only through that shift.
   EXPECT_NEAR(c.instances[1].progress, 0.95 * 0.1 * 0.1 / 3, 1e-12);
   EXPECT_NEAR(c.instances[1].ep, 0.95 * 0.9 * 0.9 + 0.95 * 0.1 * 0.1 / 3, 1e-12);
-  EXPECT_EQ(c.instances[2].progress, 0);
-  EXPECT_EQ(c.instances[2].ep, c.instances[3].ep);
+  EXPECT_NEAR(c.instances[2].progress, c.instances[1].progress, 1e-12);
+  EXPECT_EQ(c.instances[4].progress, 0);
+  EXPECT_EQ(c.instances[4].ep, c.instances[5].ep);
   EXPECT_TRUE(c.instances[1].ideal.on(id(d, "p2"), id(d, "l5")));
 }
 
 TEST_F(ChooseTask, MinSafetyRefusesButStillLists) {
   golog::TaskChoice strict = choose(mixed, 0.9);
-  EXPECT_EQ(strict.instances.size(), 5u);
+  EXPECT_EQ(strict.instances.size(), 7u);
   for (const auto& i : strict.instances) EXPECT_FALSE(i.safe);
   EXPECT_EQ(strict.chosen(), nullptr);
   golog::TaskChoice loose = choose(mixed, 0.75);
