@@ -29,6 +29,7 @@ void addMc(CLI::App& app, Runner* selected);
 void addMerge(CLI::App& app, Runner* selected);
 void addCalibrate(CLI::App& app, Runner* selected);
 void addSweep(CLI::App& app, Runner* selected);
+void addGenerate(CLI::App& app, Runner* selected);
 
 // The values of the command line that CLI11 takes as plain text, checked
 // here (args.cpp); they quote bad values with reasoning/text.h; each throws InputError("--option:

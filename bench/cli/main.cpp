@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   cli::addMerge(app, &selected);
   cli::addCalibrate(app, &selected);
   cli::addSweep(app, &selected);
+  cli::addGenerate(app, &selected);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
