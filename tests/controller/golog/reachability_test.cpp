@@ -46,9 +46,10 @@ TEST(Reachability, TheShortestSequenceChainsIdealOutcomesToTheGoal) {
     }
     EXPECT_TRUE(l.goal.holds(s)) << name;
     // Shortest: one task fewer is not enough.
-    if (!r.tasks.empty())
+    if (!r.tasks.empty()) {
       EXPECT_EQ(l.search(static_cast<int>(r.tasks.size()) - 1).verdict, golog::Reach::kTooLong)
           << name;
+    }
   }
 }
 
