@@ -134,6 +134,49 @@ Reachability searchGoal(const Library& lib, const Goal& goal, const State& initi
   return Search(lib, goal, limits).run(initial);
 }
 
+std::vector<State> shortestFirstSteps(const Library& lib, const Goal& goal, const State& initial,
+                                      const ReachLimits& limits) {
+  if (goal.holds(initial)) return {};
+  // Breadth first, every parent of each state at the depth before it kept.
+  std::vector<State> states{initial};
+  std::vector<std::vector<int>> parents{{}};
+  std::vector<int> depth{0};
+  std::unordered_map<State, int, StateHash> index{{initial, 0}};
+  std::vector<int> level{0}, goals;
+  for (int d = 0; goals.empty() && !level.empty() && d < limits.max_tasks; ++d) {
+    std::vector<int> next;
+    for (int i : level)
+      for (int proc : lib.tasks())
+        for (Trace& tr : doProc(lib, goal, proc, {}, states[i], limits.limits).traces) {
+          auto [it, added] = index.emplace(tr.final, static_cast<int>(states.size()));
+          if (added) {
+            states.push_back(std::move(tr.final));
+            parents.push_back({i});
+            depth.push_back(d + 1);
+            next.push_back(it->second);
+            if (goal.holds(states.back())) goals.push_back(it->second);
+            if (static_cast<int>(states.size()) > limits.max_states) return {};
+          } else if (depth[it->second] == d + 1) {
+            parents[it->second].push_back(i);
+          }
+        }
+    level = std::move(next);
+  }
+  // Back from the goal states to the first steps.
+  std::vector<char> on_path(states.size(), 0);
+  std::vector<int> todo = goals;
+  std::vector<State> out;
+  while (!todo.empty()) {
+    int n = todo.back();
+    todo.pop_back();
+    if (on_path[n]) continue;
+    on_path[n] = 1;
+    if (depth[n] == 1) out.push_back(states[n]);
+    for (int p : parents[n]) todo.push_back(p);
+  }
+  return out;
+}
+
 std::string towersText(const Domain& d, const State& s) {
   Towers t = s.toTowers(d);
   auto list = [](const std::vector<std::string>& v) {

@@ -54,6 +54,12 @@ struct Reachability {
 Reachability searchGoal(const Library& lib, const Goal& goal, const State& initial,
                         const ReachLimits& limits);
 
+// The states one task from `initial` that lie on a shortest ideal sequence of
+// tasks to the goal; empty when the goal holds there or no sequence is found
+// within the limits.
+std::vector<State> shortestFirstSteps(const Library& lib, const Goal& goal, const State& initial,
+                                      const ReachLimits& limits);
+
 // "l1: [p2], l2: [p5, p3], ground: [p4]": a state as a scenario writes towers.
 std::string towersText(const Domain& d, const State& s);
 

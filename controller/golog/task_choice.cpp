@@ -7,6 +7,7 @@
 
 #include "controller/golog/eval.h"
 #include "controller/golog/parser.h"
+#include "controller/golog/reachability.h"
 #include "reasoning/expected_probability.h"
 
 namespace pegaso::golog {
@@ -51,6 +52,7 @@ TaskChoiceSettings TaskChoiceSettings::fromSpec(const ControllerSpec& c) {
   TaskChoiceSettings s;
   s.limits = golog::Limits::fromSpec(c);
   s.min_safety = c.min_safety;
+  s.max_tasks = c.max_tasks;
   return s;
 }
 
@@ -106,6 +108,23 @@ TaskChoice chooseTask(const golog::Library& lib, const golog::Goal& goal, const 
     if (key(a.progress) != key(b.progress)) return key(a.progress) > key(b.progress);
     return key(a.ep) > key(b.ep);
   });
+  golog::ReachLimits reach;
+  reach.max_tasks = settings.max_tasks;
+  reach.max_states = settings.reach_states;
+  reach.limits = settings.limits;
+  std::vector<State> steps = golog::shortestFirstSteps(lib, goal, s, reach);
+  auto grounded = [&](const State& x) {
+    int n = 0;
+    for (int p = 0; p < d.numPayloads(); ++p) n += x.badPosition(d, p);
+    return n;
+  };
+  const int bad = grounded(s);
+  for (TaskInstance& i : out.instances) {
+    i.toward_goal = std::find(steps.begin(), steps.end(), i.ideal) != steps.end();
+    if (bad > 0 && !i.toward_goal && grounded(i.ideal) < bad)
+      i.keeps_goal =
+          golog::searchGoal(lib, goal, i.ideal, reach).verdict != golog::Reach::kUnreachable;
+  }
   return out;
 }
 

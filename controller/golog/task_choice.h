@@ -25,6 +25,13 @@ struct TaskInstance {
   double progress = 0;  // Σ over the leaves e of σ of P(e)·(well-placed payloads in sit(trans(e)))
   double ep = 0;        // EP(ideal outcome of σ | σ)
   bool safe = true;     // ep >= min_safety
+  // Its ideal outcome lies on a shortest sequence of tasks to the goal when
+  // every action succeeds (reachability.h), as far as the search looked.
+  bool toward_goal = false;
+  // For an instance that brings a payload off the ground: the goal can still
+  // be reached from its ideal outcome when every action succeeds (as far as
+  // the search looked; true when it gave up).
+  bool keeps_goal = true;
 };
 
 struct TaskChoice {
@@ -38,6 +45,8 @@ struct TaskChoice {
 struct TaskChoiceSettings {
   golog::Limits limits;
   double min_safety = 0;
+  int max_tasks = 20;       // how deep the search toward the goal looks
+  int reach_states = 2000;  // and over how many states at most
   static TaskChoiceSettings fromSpec(const ControllerSpec& c);
 };
 

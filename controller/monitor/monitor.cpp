@@ -36,7 +36,9 @@ const golog::TaskInstance* pickTask(const Domain& d, const golog::TaskChoice& c,
   const int bad = badPositions(d, believed);
   if (bad > 0)
     for (const golog::TaskInstance& i : c.instances)
-      if (i.safe && badPositions(d, i.ideal) < bad) return &i;
+      if (i.safe && i.keeps_goal && badPositions(d, i.ideal) < bad) return &i;
+  for (const golog::TaskInstance& i : c.instances)
+    if (i.safe && i.toward_goal) return &i;
   return c.chosen();
 }
 

@@ -167,7 +167,8 @@ void exhaust(int n, int k, Tally* t) {
 }
 
 // Runs every goal and arrangement of n payloads on k landmarks; the monitor
-// never loops, and reaches at least `floor` of the cases the plain search reaches.
+// never loops, reaches the goal wherever the library's tasks can, and reaches
+// at least `floor` of the cases the plain search reaches.
 Tally expectReached(int n, int k, double floor) {
   Tally t;
   exhaust(n, k, &t);
@@ -176,6 +177,9 @@ Tally expectReached(int n, int k, double floor) {
       " sequence of tasks), longest %ld tasks\n",
       n, k, t.cases, t.reachable, t.reached, t.bfs, t.longest);
   EXPECT_EQ(t.loops, 0) << n << " payloads on " << k << " landmarks";
+  // The monitor goes toward the goal: wherever some sequence of the library's
+  // tasks reaches it, its own choice does.
+  EXPECT_EQ(t.bfs, 0) << n << " payloads on " << k << " landmarks";
   EXPECT_GE(t.reached, floor * t.reachable)
       << n << " payloads on " << k << " landmarks: first failures:\n"
       << testing::PrintToString(t.failures);
@@ -191,9 +195,9 @@ TEST(LibraryCompleteness, EveryArrangementWithRoomIsReached) {
 // Tighter worlds, where a goal may need a payload parked on a place another goal
 // tower needs: the share reached, measured (docs/task-language.md).
 TEST(LibraryCompleteness, TightArrangementsMostlyReached) {
-  expectReached(3, 3, 0.75);
-  expectReached(4, 3, 0.55);
-  expectReached(4, 4, 0.84);
+  expectReached(3, 3, 0.79);
+  expectReached(4, 3, 0.59);
+  expectReached(4, 4, 0.90);
 }
 
 }  // namespace
