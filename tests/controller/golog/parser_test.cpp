@@ -96,7 +96,7 @@ TEST(GologParser, ShippedLibraryParsesWithItsTasksInOrder) {
   std::vector<std::string> names;
   for (int t : lib.tasks()) names.push_back(lib.procs()[t].name);
   EXPECT_EQ(names, (std::vector<std::string>{"unstack", "found", "build", "putDown", "recover",
-                                             "clearPlace", "clearWay", "pile"}));
+                                             "clearPlace", "clearWay", "pile", "stow"}));
   EXPECT_GE(lib.findPred("goodTower"), 0);
   EXPECT_GE(lib.findPred("goalBase"), 0);
 }
