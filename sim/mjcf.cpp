@@ -157,8 +157,8 @@ void payloads(std::ostringstream& x, const Scenario& s, const std::vector<Vec3>&
       << "\">\n      <freejoint name=\"" << name << "\"/>\n"
       << "      <geom name=\"" << name << "\" type=\"" << shapeName(p.shape) << "\" size=\""
       << shapeSize(p) << "\" mass=\"" << num(p.mass) << "\" material=\"" << name << "\" condim=\""
-      << (round ? 6 : 4) << "\" friction=\"0.8 0.01 " << (round ? "0.002" : "0.0001") << "\" "
-      << kContact << "/>\n    </body>\n";
+      << (round ? 6 : 4) << "\" friction=\"" << (round ? "0.8 0.02 0.02" : "0.8 0.01 0.0001")
+      << "\" " << kContact << "/>\n    </body>\n";
   }
 }
 
