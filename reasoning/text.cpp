@@ -60,4 +60,8 @@ std::string rightAligned(const std::string& text, int width) { return blanks(tex
 
 std::string leftAligned(const std::string& text, int width) { return text + blanks(text, width); }
 
+std::string counted(long long n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
 }  // namespace pegaso

@@ -33,6 +33,9 @@ std::string shortest(double v);
 // `n` in decimal, zero-padded on the left to `width` characters (the sign
 // among them), as "%0*lld": padded(7, 2) is "07", padded(123, 2) is "123".
 std::string padded(long long n, int width);
+// `n` and a noun that takes an "s" but for one: counted(1, "task") is
+// "1 task", counted(0, "state") is "0 states".
+std::string counted(long long n, const std::string& noun);
 // `n` in lowercase hexadecimal, zero-padded on the left to `width`
 // characters, as "%0*llx": hex(255, 4) is "00ff".
 std::string hex(unsigned long long n, int width);

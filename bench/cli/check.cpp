@@ -8,6 +8,7 @@
 #include "bench/cli/command.h"
 #include "bench/scenario/yaml.h"
 #include "reasoning/action.h"
+#include "reasoning/text.h"
 
 namespace pegaso::cli {
 namespace {
@@ -22,10 +23,6 @@ nlohmann::json towersJson(const std::vector<Tower>& towers) {
   nlohmann::json j = nlohmann::json::object();
   for (auto& [l, stack] : towers) j[l] = stack;
   return j;
-}
-
-std::string count(size_t n, const std::string& what) {
-  return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
 }
 
 // What the loader proved: the shortest sequence of tasks to the goal when every
@@ -44,10 +41,9 @@ nlohmann::json reachJson(const ScenarioFile& s) {
 std::string reachText(const ScenarioFile& s) {
   if (s.reach.verdict != golog::Reach::kReached)
     return "goal: reaching it is unproven (the search gave up after " +
-           count(static_cast<size_t>(s.reach.states), "state") + ")";
-  return "goal: reached in " + count(s.reach.tasks.size(), "task") +
-         " when every action succeeds (" + count(static_cast<size_t>(s.reach.states), "state") +
-         " searched)";
+           counted(s.reach.states, "state") + ")";
+  return "goal: reached in " + counted(s.reach.tasks.size(), "task") +
+         " when every action succeeds (" + counted(s.reach.states, "state") + " searched)";
 }
 
 std::string summary(const ScenarioFile& s, bool json) {
@@ -68,11 +64,11 @@ std::string summary(const ScenarioFile& s, bool json) {
     j["reach"] = reachJson(s);
     return j.dump() + "\n";
   }
-  std::string goal = s.goal_formula.empty() ? count(s.goal_towers.size(), "tower")
+  std::string goal = s.goal_formula.empty() ? counted(s.goal_towers.size(), "tower")
                                             : "formula \"" + s.goal_formula + "\"";
-  return s.name + ": " + count(s.payloads.size(), "payload") + ", " +
-         count(s.landmarks.size(), "landmark") +
-         "; initial: " + count(s.initial_towers.size(), "tower") + ", " +
+  return s.name + ": " + counted(s.payloads.size(), "payload") + ", " +
+         counted(s.landmarks.size(), "landmark") +
+         "; initial: " + counted(s.initial_towers.size(), "tower") + ", " +
          std::to_string(s.initial_ground.size()) + " on ground; goal: " + goal +
          "; tasks: " + s.tasks_path + "\n" + reachText(s) + "\nOK\n";
 }

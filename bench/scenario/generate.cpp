@@ -160,8 +160,12 @@ GeneratedScenario generateScenario(const GenerateSpec& spec, int index,
     if (!d) continue;
     g.yaml = render(spec, g.name, index, g.draws, *d);
     try {
-      g.scenario = loadScenarioText(g.yaml, file);
-      return g;
+      g.scenario = loadScenarioText(g.yaml, file, false);
+      const golog::Reachability& r = g.scenario.reach;
+      if (r.verdict == golog::Reach::kReached && !r.with_fallbacks) return g;
+      refusal =
+          "the goal is not proven reachable within controller.max_tasks by the tasks "
+          "that are not fallbacks";
     } catch (const InputError& e) {
       // Named by the file's name alone: `folder` may be a scratch folder.
       refusal = e.what();

@@ -1,26 +1,17 @@
 // The loader's proof that the task library can reach the goal (docs/scenario-format.md,
 // "Reaching the goal").
-#include <iostream>
 
 #include "bench/scenario/yaml.h"
 #include "controller/golog/parser.h"
 #include "controller/golog/reachability.h"
 #include "controller/golog/task_choice.h"
 #include "reasoning/error.h"
+#include "reasoning/text.h"
 
 namespace pegaso {
 
-namespace {
-
-std::string count(int n, const std::string& what) {
-  return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
-}
-
-}  // namespace
-
-void validateGoalReachable(ScenarioFile& s, int goal_line) {
-  const Domain d = Domain::fromScenario(s);
-  const golog::Library lib = golog::loadLibrary(s.tasks_path, d);
+void validateGoalReachable(ScenarioFile& s, const golog::Library& lib, int goal_line) {
+  const Domain& d = lib.domain();
   const golog::Goal goal = golog::Goal::fromScenario(d, s);
   golog::ReachLimits limits;
   limits.max_tasks = s.controller.max_tasks;
@@ -29,15 +20,16 @@ void validateGoalReachable(ScenarioFile& s, int goal_line) {
   const golog::Reachability& r = s.reach;
   if (r.verdict == golog::Reach::kReached) return;
   if (r.verdict == golog::Reach::kUnproven) {
-    std::cerr << s.file << ":" << goal_line
-              << ": warning: reaching the goal is unproven: the search of the tasks of " << s.tasks
-              << " gave up after " << count(limits.max_states, "state") << "\n";
+    s.reach_warning = s.file + ":" + std::to_string(goal_line) +
+                      ": warning: reaching the goal is unproven: the search of the tasks of " +
+                      s.tasks + " gave up after " + counted(limits.max_states, "state");
     return;
   }
   if (r.verdict == golog::Reach::kTooLong) {
-    std::cerr << s.file << ":" << goal_line << ": warning: the tasks of " << s.tasks
-              << " reach the goal in no sequence of at most " << count(limits.max_tasks, "task")
-              << " (controller.max_tasks): a run stops at max_tasks first\n";
+    s.reach_warning = s.file + ":" + std::to_string(goal_line) + ": warning: the tasks of " +
+                      s.tasks + " reach the goal in no sequence of at most " +
+                      counted(limits.max_tasks, "task") +
+                      " (controller.max_tasks): a run stops at max_tasks first";
     return;
   }
   int goal_payloads = 0;
@@ -45,9 +37,9 @@ void validateGoalReachable(ScenarioFile& s, int goal_line) {
     for (PlaceId y = 0; y < d.numPlaces(); ++y) goal_payloads += goal.goalOn(x, y);
   throw InputError("the tasks of " + s.tasks + " cannot reach the goal: " + r.why + " (at " +
                        golog::towersText(d, r.nearest) + ", the state nearest the goal of the " +
-                       count(r.states, "state") + " they reach, " +
+                       counted(r.states, "state") + " they reach, " +
                        std::to_string(golog::wellPlaced(lib, goal, r.nearest)) + " of " +
-                       count(goal_payloads, "goal payload") + " in place)",
+                       counted(goal_payloads, "goal payload") + " in place)",
                    s.file, goal_line);
 }
 

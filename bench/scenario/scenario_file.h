@@ -32,6 +32,9 @@ struct ScenarioFile : Scenario {
   // What the loader proved of the goal under ideal outcomes (docs/scenario-format.md,
   // "Reaching the goal"): reached, with the shortest sequence of tasks, or unproven.
   golog::Reachability reach;
+  // Its one-line warning when the search gave up or the goal needs more than
+  // max_tasks tasks ("file:line: warning: …"), else empty.
+  std::string reach_warning;
   bool operator==(const ScenarioFile&) const = default;
 };
 

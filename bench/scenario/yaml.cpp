@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <iostream>
 #include <optional>
 #include <sstream>
 #include <type_traits>
@@ -131,9 +132,9 @@ class Parser {
     if (auto* f = find(top, "vision")) vision(*f);
     if (auto* f = find(top, "sim")) sim(*f);
     validateScenario(s_, src_);
-    validateTaskFile(s_, tasks_line);
+    const golog::Library lib = validateTaskFile(s_, tasks_line);
     if (!s_.goal_formula.empty()) validateGoalFormula(s_, formula_at_);
-    validateGoalReachable(s_, goal_line_);
+    validateGoalReachable(s_, lib, goal_line_);
     return std::move(s_);
   }
 
@@ -441,13 +442,16 @@ std::optional<std::pair<int, int>> firstNonUtf8(const std::string& text) {
 
 }  // namespace
 
-ScenarioFile loadScenarioText(const std::string& yaml, const std::filesystem::path& file) {
+ScenarioFile loadScenarioText(const std::string& yaml, const std::filesystem::path& file,
+                              bool warn) {
   const std::string name = file.string();
   if (auto at = firstNonUtf8(yaml)) throw InputError("not UTF-8 text", name, at->first, at->second);
   YAML::Node root = loadOneDocument(yaml, name);
   try {
     Parser parser(file);
-    return parser.parse(Field(root, &name, lineOf(root, 1), ""));
+    ScenarioFile s = parser.parse(Field(root, &name, lineOf(root, 1), ""));
+    if (warn && !s.reach_warning.empty()) std::cerr << s.reach_warning << "\n";
+    return s;
   } catch (const YAML::Exception& e) {
     // Any yaml-cpp error the checks above did not turn into a message.
     throw InputError(e.msg, name, e.mark.line >= 0 ? e.mark.line + 1 : 1);
@@ -467,13 +471,13 @@ void validateGoalFormula(const Scenario& s, std::pair<int, int> text_start) {
   }
 }
 
-void validateTaskFile(const Scenario& s, int line) {
+golog::Library validateTaskFile(const Scenario& s, int line) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(s.tasks_path, ec))
     throw InputError("task file \"" + s.tasks + "\" not found (looked for " + s.tasks_path + ")",
                      s.file, line);
   // Rejects a library that does not parse, at its own file:line:column.
-  golog::loadLibrary(s.tasks_path, Domain::fromScenario(s));
+  return golog::loadLibrary(s.tasks_path, Domain::fromScenario(s));
 }
 
 }  // namespace pegaso

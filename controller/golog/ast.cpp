@@ -116,6 +116,12 @@ std::vector<int> Library::tasks() const {
   return out;
 }
 
+bool Library::hasFallbacks() const {
+  for (const Proc& p : procs_)
+    if (p.fallback) return true;
+  return false;
+}
+
 std::string toString(const Formula& f) {
   using K = Formula::Kind;
   switch (f.kind) {

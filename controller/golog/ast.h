@@ -117,6 +117,9 @@ struct Proc {
   std::vector<std::string> params;
   int frame_size = 0;
   std::unique_ptr<Program> body;
+  // `fallback proc`: a task the monitor, and the search toward the goal, turn
+  // to only when the other tasks alone cannot reach the goal.
+  bool fallback = false;
 };
 
 // `pred name(params) := body.`, framed like a proc.
@@ -146,6 +149,8 @@ class Library {
   int findPred(std::string_view name) const;
   // The tasks chooseTask ranges over: the procs without parameters, in file order.
   std::vector<int> tasks() const;
+  // Whether any task is a `fallback proc`.
+  bool hasFallbacks() const;
 
  private:
   Domain domain_;

@@ -13,9 +13,9 @@ namespace pegaso::golog {
 
 namespace {
 
-constexpr const char* kKeywords[] = {"proc", "pred",   "end",    "pi",    "in",
-                                     "if",   "then",   "else",   "while", "do",
-                                     "nil",  "exists", "forall", "true",  "false"};
+constexpr const char* kKeywords[] = {"proc",   "pred", "end",   "pi",      "in",  "if",
+                                     "then",   "else", "while", "do",      "nil", "exists",
+                                     "forall", "true", "false", "fallback"};
 
 // One step, or the sequence of two or more: a; b; c.
 std::unique_ptr<Program> sequence(std::vector<std::unique_ptr<Program>> steps) {
@@ -131,10 +131,17 @@ void Parser::prescan() {
 
 void Parser::parseFile() {
   prescan();
-  for (auto& s : proc_sigs_) lib_->procs().push_back(Proc{s.name, s.pos, {}, 0, nullptr});
+  for (auto& s : proc_sigs_) lib_->procs().push_back(Proc{s.name, s.pos, {}, 0, nullptr, false});
   for (auto& s : pred_sigs_) lib_->preds().push_back(Pred{s.name, s.pos, {}, 0, nullptr});
   while (peek().kind != Tok::kEnd) {
-    if (peek().kind == Tok::kName && peek().text == "proc") {
+    if (peek().kind == Tok::kName && peek().text == "fallback") {
+      const Pos at = next().pos;
+      if (peek().kind != Tok::kName || peek().text != "proc") expected("'proc' after 'fallback'");
+      Proc& proc = parseProc();
+      if (!proc.params.empty())
+        error(at, "procedure '" + proc.name + "' has parameters; only a task can be a fallback");
+      proc.fallback = true;
+    } else if (peek().kind == Tok::kName && peek().text == "proc") {
       parseProc();
     } else if (peek().kind == Tok::kName && peek().text == "pred") {
       parsePred();
@@ -186,13 +193,14 @@ std::vector<std::string> Parser::parseParams() {
   return params;
 }
 
-void Parser::parseProc() {
+Proc& Parser::parseProc() {
   std::vector<std::string> params;
   Proc& proc = lib_->procs()[parseHeader(true, &params)];
   proc.params = std::move(params);
   proc.body = parseProgram();
   expectKeyword("end");
   proc.frame_size = next_slot_;
+  return proc;
 }
 
 void Parser::parsePred() {

@@ -59,7 +59,7 @@ class Parser {
 
   // Definitions.
   void prescan();
-  void parseProc();
+  Proc& parseProc();
   void parsePred();
   std::vector<std::string> parseParams();
   int parseHeader(bool proc, std::vector<std::string>* params);

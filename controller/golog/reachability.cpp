@@ -57,6 +57,7 @@ class Search {
   bool expand(int i) {
     bool any = false;
     for (int proc : lib_.tasks()) {
+      if (lib_.procs()[proc].fallback && !limits_.fallbacks) continue;
       const std::string& name = lib_.procs()[proc].name;
       Traces t = doProc(lib_, goal_, proc, {}, nodes_[i].state, limits_.limits);
       for (Trace& tr : t.traces) {
@@ -131,11 +132,19 @@ class Search {
 
 Reachability searchGoal(const Library& lib, const Goal& goal, const State& initial,
                         const ReachLimits& limits) {
-  return Search(lib, goal, limits).run(initial);
+  if (!limits.fallbacks || !lib.hasFallbacks()) return Search(lib, goal, limits).run(initial);
+  ReachLimits first = limits;
+  first.fallbacks = false;
+  Reachability r = Search(lib, goal, first).run(initial);
+  if (r.verdict == Reach::kReached) return r;
+  r = Search(lib, goal, limits).run(initial);
+  r.with_fallbacks = true;
+  return r;
 }
 
 std::vector<State> shortestFirstSteps(const Library& lib, const Goal& goal, const State& initial,
-                                      const ReachLimits& limits) {
+                                      const ReachLimits& limits, bool* gave_up) {
+  if (gave_up) *gave_up = false;
   if (goal.holds(initial)) return {};
   // Breadth first, every parent of each state at the depth before it kept.
   std::vector<State> states{initial};
@@ -143,11 +152,14 @@ std::vector<State> shortestFirstSteps(const Library& lib, const Goal& goal, cons
   std::vector<int> depth{0};
   std::unordered_map<State, int, StateHash> index{{initial, 0}};
   std::vector<int> level{0}, goals;
-  for (int d = 0; goals.empty() && !level.empty() && d < limits.max_tasks; ++d) {
+  bool over = false;
+  for (int d = 0; goals.empty() && !over && !level.empty() && d < limits.max_tasks; ++d) {
     std::vector<int> next;
     for (int i : level)
-      for (int proc : lib.tasks())
+      for (int proc : lib.tasks()) {
+        if (over || (lib.procs()[proc].fallback && !limits.fallbacks)) continue;
         for (Trace& tr : doProc(lib, goal, proc, {}, states[i], limits.limits).traces) {
+          if (over) break;
           auto [it, added] = index.emplace(tr.final, static_cast<int>(states.size()));
           if (added) {
             states.push_back(std::move(tr.final));
@@ -155,13 +167,16 @@ std::vector<State> shortestFirstSteps(const Library& lib, const Goal& goal, cons
             depth.push_back(d + 1);
             next.push_back(it->second);
             if (goal.holds(states.back())) goals.push_back(it->second);
-            if (static_cast<int>(states.size()) > limits.max_states) return {};
+            over = static_cast<int>(states.size()) > limits.max_states;
           } else if (depth[it->second] == d + 1) {
             parents[it->second].push_back(i);
           }
         }
+      }
     level = std::move(next);
   }
+  if (gave_up) *gave_up = over;
+  if (over) return {};
   // Back from the goal states to the first steps.
   std::vector<char> on_path(states.size(), 0);
   std::vector<int> todo = goals;
@@ -175,6 +190,34 @@ std::vector<State> shortestFirstSteps(const Library& lib, const Goal& goal, cons
     for (int p : parents[n]) todo.push_back(p);
   }
   return out;
+}
+
+std::vector<State> stepsOutOfTheFallbacks(const Library& lib, const Goal& goal,
+                                          const State& initial, const ReachLimits& limits) {
+  ReachLimits others = limits;
+  others.fallbacks = false;
+  auto goesOn = [&](const State& x) {
+    return goal.holds(x) || !shortestFirstSteps(lib, goal, x, others).empty();
+  };
+  // Breadth first over every task, the first step toward each state kept.
+  std::vector<State> states{initial};
+  std::vector<int> first{-1}, depth{0};
+  std::unordered_map<State, int, StateHash> index{{initial, 0}};
+  for (size_t i = 0; i < states.size(); ++i) {
+    if (depth[i] >= limits.max_tasks) break;
+    for (int proc : lib.tasks())
+      for (Trace& tr : doProc(lib, goal, proc, {}, states[i], limits.limits).traces) {
+        auto [it, added] = index.emplace(tr.final, static_cast<int>(states.size()));
+        if (!added) continue;
+        const int n = it->second;
+        states.push_back(std::move(tr.final));
+        first.push_back(i == 0 ? n : first[i]);
+        depth.push_back(depth[i] + 1);
+        if (goesOn(states[n])) return {states[first[n]]};
+        if (n > limits.max_states) return {};
+      }
+  }
+  return {};
 }
 
 std::string towersText(const Domain& d, const State& s) {

@@ -85,34 +85,48 @@ TaskChoice chooseTask(const golog::Library& lib, const golog::Goal& goal, const 
   auto value = [&](const State& leaf) { return double(countGood(value_lib, goal, leaf)); };
 
   std::vector<int> tasks = lib.tasks();
-  for (size_t t = 0; t < tasks.size(); ++t) {
-    golog::Traces traces = golog::doProc(lib, goal, tasks[t], {}, s, settings.limits, find_path);
-    out.bounded |= traces.bounded;
-    for (size_t i = 0; i < traces.traces.size(); ++i) {
-      TaskInstance inst;
-      inst.task = lib.procs()[tasks[t]].name;
-      inst.task_order = static_cast<int>(t);
-      inst.trace_order = static_cast<int>(i);
-      inst.trace = std::move(traces.traces[i].actions);
-      inst.ideal = std::move(traces.traces[i].final);
-      PlanEvaluation e =
-          evaluatePlan(d, model, belief, inst.trace, idealGoal(d, inst.ideal), value);
-      inst.progress = e.expected_value;
-      inst.ep = e.ep;
-      inst.safe = inst.ep >= settings.min_safety;
-      out.instances.push_back(std::move(inst));
+  auto evaluate = [&](bool fallback) {
+    for (size_t t = 0; t < tasks.size(); ++t) {
+      if (lib.procs()[tasks[t]].fallback != fallback) continue;
+      golog::Traces traces = golog::doProc(lib, goal, tasks[t], {}, s, settings.limits, find_path);
+      out.bounded |= traces.bounded;
+      for (size_t i = 0; i < traces.traces.size(); ++i) {
+        TaskInstance inst;
+        inst.task = lib.procs()[tasks[t]].name;
+        inst.task_order = static_cast<int>(t);
+        inst.trace_order = static_cast<int>(i);
+        inst.trace = std::move(traces.traces[i].actions);
+        inst.ideal = std::move(traces.traces[i].final);
+        PlanEvaluation e =
+            evaluatePlan(d, model, belief, inst.trace, idealGoal(d, inst.ideal), value);
+        inst.progress = e.expected_value;
+        inst.ep = e.ep;
+        inst.safe = inst.ep >= settings.min_safety;
+        out.instances.push_back(std::move(inst));
+      }
     }
-  }
-  // Instances come in task then trace order: a stable sort keeps it on ties.
-  std::stable_sort(out.instances.begin(), out.instances.end(), [](const auto& a, const auto& b) {
-    if (key(a.progress) != key(b.progress)) return key(a.progress) > key(b.progress);
-    return key(a.ep) > key(b.ep);
-  });
+  };
   golog::ReachLimits reach;
   reach.max_tasks = settings.max_tasks;
   reach.max_states = settings.reach_states;
   reach.limits = settings.limits;
-  std::vector<State> steps = golog::shortestFirstSteps(lib, goal, s, reach);
+  // The fallback tasks join only where the others are proven unable to go on
+  // toward the goal within max_tasks, and then lead back to where they can.
+  reach.fallbacks = false;
+  evaluate(false);
+  bool gave_up = false;
+  std::vector<State> steps = golog::shortestFirstSteps(lib, goal, s, reach, &gave_up);
+  reach.fallbacks = true;
+  if (steps.empty() && !gave_up && lib.hasFallbacks()) {
+    evaluate(true);
+    steps = golog::stepsOutOfTheFallbacks(lib, goal, s, reach);
+  }
+  std::stable_sort(out.instances.begin(), out.instances.end(), [](const auto& a, const auto& b) {
+    if (key(a.progress) != key(b.progress)) return key(a.progress) > key(b.progress);
+    if (key(a.ep) != key(b.ep)) return key(a.ep) > key(b.ep);
+    if (a.task_order != b.task_order) return a.task_order < b.task_order;
+    return a.trace_order < b.trace_order;
+  });
   auto grounded = [&](const State& x) {
     int n = 0;
     for (int p = 0; p < d.numPayloads(); ++p) n += x.badPosition(d, p);

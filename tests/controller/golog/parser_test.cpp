@@ -96,7 +96,9 @@ TEST(GologParser, ShippedLibraryParsesWithItsTasksInOrder) {
   std::vector<std::string> names;
   for (int t : lib.tasks()) names.push_back(lib.procs()[t].name);
   EXPECT_EQ(names, (std::vector<std::string>{"unstack", "found", "build", "putDown", "recover",
-                                             "clearPlace", "clearWay", "pile", "stow"}));
+                                             "clearPlace", "clearWay", "pile", "stow", "shift"}));
+  for (int t : lib.tasks())
+    EXPECT_EQ(lib.procs()[t].fallback, lib.procs()[t].name == "shift") << lib.procs()[t].name;
   EXPECT_GE(lib.findPred("goodTower"), 0);
   EXPECT_GE(lib.findPred("goalBase"), 0);
 }
@@ -179,6 +181,10 @@ TEST(GologParser, MoreErrors) {
               "expected ':' after the variables of pi");
   expectError("goTo(l0)", 1, 1, "expected 'proc' or 'pred' but found 'goTo'");
   expectError("pred p(x) := !p(x) | clear(x).", 1, 15, "under a negation");
+  expectError("fallback pred p(x) := true.", 1, 10, "expected 'proc' after 'fallback'");
+  expectError("fallback proc m(x) goTo(x) end", 1, 1,
+              "procedure 'm' has parameters; only a task can be a fallback");
+  expectError("proc fallback() nil end", 1, 6, "expected a procedure name but found 'fallback'");
   // Mutual recursion through procedures that have a base is fine.
   EXPECT_NO_THROW(parseLibrary("proc a() (goTo(l0) | b()) end proc b() a() end", world(1, 1), "t"));
   EXPECT_NO_THROW(parseLibrary("proc a() (b())* end proc b() a(); goTo(l0) end", world(1, 1), "t"));

@@ -20,10 +20,11 @@ struct Loaded {
         d(Domain::fromScenario(s)),
         lib(golog::loadLibrary(s.tasks_path, d)),
         goal(golog::Goal::fromScenario(d, s)) {}
-  golog::Reachability search(int max_tasks, int max_states = 20000) const {
+  golog::Reachability search(int max_tasks, int max_states = 20000, bool fallbacks = true) const {
     golog::ReachLimits limits;
     limits.max_tasks = max_tasks;
     limits.max_states = max_states;
+    limits.fallbacks = fallbacks;
     return golog::searchGoal(lib, goal, State::initial(d, s), limits);
   }
 };
@@ -45,9 +46,12 @@ TEST(Reachability, TheShortestSequenceChainsIdealOutcomesToTheGoal) {
       s = t.after;
     }
     EXPECT_TRUE(l.goal.holds(s)) << name;
-    // Shortest: one task fewer is not enough.
+    // Shortest among the sequences without the fallback task (which the
+    // search turns to only when those fail): one task fewer is not enough.
+    for (const golog::IdealTask& t : r.tasks) EXPECT_NE(t.task, "shift") << name;
     if (!r.tasks.empty()) {
-      EXPECT_EQ(l.search(static_cast<int>(r.tasks.size()) - 1).verdict, golog::Reach::kTooLong)
+      EXPECT_EQ(l.search(static_cast<int>(r.tasks.size()) - 1, 20000, false).verdict,
+                golog::Reach::kTooLong)
           << name;
     }
   }

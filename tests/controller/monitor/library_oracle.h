@@ -7,6 +7,7 @@
 #include <deque>
 #include <functional>
 #include <numeric>
+#include <optional>
 #include <queue>
 #include <string>
 #include <unordered_map>
@@ -16,6 +17,9 @@
 #include "controller/golog/ast.h"
 #include "controller/golog/goal.h"
 #include "controller/golog/parser.h"
+#include "controller/golog/reachability.h"
+#include "controller/golog/task_choice.h"
+#include "controller/monitor/monitor.h"
 #include "reasoning/domain.h"
 #include "reasoning/failure_model.h"
 #include "reasoning/scenario.h"
@@ -60,6 +64,31 @@ inline World makeWorld(Scenario s, const std::vector<Tower>& goal) {
   w.ideal = FailureModel::fromSpec(w.domain, ideal);
   w.scenario = std::move(s);
   return w;
+}
+
+// Every goal of n payloads on k landmarks up to the payloads' names: the
+// first m payloads (1 ≤ m ≤ n) in towers of every size on the landmarks.
+inline std::vector<std::vector<Tower>> everyGoal(int n, int k) {
+  std::vector<std::vector<Tower>> out;
+  std::vector<int> sizes(k);
+  std::function<void(int, int)> split = [&](int j, int left) {
+    if (j == k) {
+      if (left > 0) return;
+      std::vector<Tower> goal;
+      int x = 0;
+      for (int l = 0; l < k; ++l) {
+        if (!sizes[l]) continue;
+        Tower t{"l" + std::to_string(l + 1), {}};
+        for (int h = 0; h < sizes[l]; ++h) t.second.push_back("p" + std::to_string(++x));
+        goal.push_back(t);
+      }
+      if (!goal.empty()) out.push_back(goal);
+      return;
+    }
+    for (int m = 0; m <= left; ++m) sizes[j] = m, split(j + 1, left - m);
+  };
+  for (int m = 1; m <= n; ++m) split(0, m);
+  return out;
 }
 
 // Every arrangement of the payloads in towers on the landmarks (none on the
@@ -132,9 +161,11 @@ inline std::vector<State> plainMoves(const World& w, const State& s) {
 }
 
 // Whether the plain search reaches the goal from s, best first (fewest goal
-// atoms unmet), within max_states distinct states.
+// atoms unmet), within max_states distinct states; *path, when given, gets
+// the states of the sequence found, start first.
 enum class Plain { kReached, kUnreachable, kUnknown };
-inline Plain plainSearch(const World& w, const State& start, int max_states) {
+inline Plain plainSearch(const World& w, const State& start, int max_states,
+                         std::vector<State>* path = nullptr) {
   auto unmet = [&](const State& s) {
     int n = 0;
     for (auto [x, y] : w.goal.onAtoms()) n += !s.on(x, y);
@@ -143,16 +174,22 @@ inline Plain plainSearch(const World& w, const State& start, int max_states) {
   using Item = std::pair<int, int>;  // unmet atoms, index
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
   std::vector<State> seen{start};
+  std::vector<int> parent{-1};
   std::unordered_map<State, int, StateHash> index{{start, 0}};
   open.push({unmet(start), 0});
   while (!open.empty()) {
     auto [h, i] = open.top();
     open.pop();
-    if (h == 0) return Plain::kReached;
+    if (h == 0) {
+      if (path)
+        for (int n = i; n >= 0; n = parent[n]) path->insert(path->begin(), seen[n]);
+      return Plain::kReached;
+    }
     for (State& t : plainMoves(w, seen[i])) {
       if (index.count(t)) continue;
       if (static_cast<int>(seen.size()) >= max_states) return Plain::kUnknown;
       index.emplace(t, static_cast<int>(seen.size()));
+      parent.push_back(i);
       open.push({unmet(t), static_cast<int>(seen.size())});
       seen.push_back(std::move(t));
     }
@@ -180,5 +217,79 @@ inline std::vector<char> plainReachable(const World& w, const std::vector<State>
   }
   return reach;
 }
+
+// The monitor's run from a state when every action succeeds, memoised: the
+// tasks it takes to the goal, or -1 when it stops short of it (no task, a
+// state met again, more than max_tasks).
+class Greedy {
+ public:
+  Greedy(const World& w, int max_tasks) : w_(w), max_tasks_(max_tasks) {}
+
+  int tasksToGoal(const State& start) {
+    std::vector<State> path;
+    std::unordered_map<State, int, StateHash> on_path;
+    State s = start;
+    int result = -1;
+    while (true) {
+      if (auto it = result_.find(s); it != result_.end()) {
+        result = it->second < 0 ? -1 : it->second;
+        break;
+      }
+      if (w_.goal.holds(s)) {
+        result = 0;
+        break;
+      }
+      if (on_path.count(s) || static_cast<int>(path.size()) > max_tasks_) {
+        ++loops_;
+        break;
+      }
+      on_path.emplace(s, static_cast<int>(path.size()));
+      path.push_back(s);
+      const State* n = next(s);
+      if (!n) break;
+      s = *n;
+    }
+    for (int i = static_cast<int>(path.size()) - 1; i >= 0; --i) {
+      if (result >= 0) ++result;
+      result_[path[i]] = result;
+    }
+    return result_.count(start) ? result_[start] : result;
+  }
+
+  // The run from s as text, state by state, for a failure's message.
+  std::string trail(State s) {
+    std::string out = golog::towersText(w_.domain, s);
+    for (int i = 0; i <= max_tasks_ && !w_.goal.holds(s); ++i) {
+      const State* n = next(s);
+      if (!n) return out + " -> no task";
+      s = *n;
+      out += " -> " + golog::towersText(w_.domain, s);
+    }
+    return out;
+  }
+
+ private:
+  const State* next(const State& s) {
+    auto it = next_.find(s);
+    if (it == next_.end()) {
+      golog::TaskChoiceSettings settings;
+      golog::TaskChoice c =
+          golog::chooseTask(w_.lib, w_.goal, w_.ideal, Belief::known(s), settings);
+      const golog::TaskInstance* i = monitor::pickTask(w_.domain, c, s);
+      it = next_.emplace(s, i ? std::optional<State>(i->ideal) : std::nullopt).first;
+    }
+    return it->second ? &*it->second : nullptr;
+  }
+
+  const World& w_;
+  int max_tasks_;
+
+ public:
+  int loops_ = 0;  // runs that met a state twice or ran past max_tasks
+
+ private:
+  std::unordered_map<State, int, StateHash> result_;
+  std::unordered_map<State, std::optional<State>, StateHash> next_;
+};
 
 }  // namespace pegaso::oracle
