@@ -6,7 +6,8 @@
 # (ON or address: ASan+UBSan build; thread: ThreadSanitizer build),
 # PEGASO_WERROR=ON (warnings are errors), PEGASO_TARGETS (test: the targets
 # to build, default all), PEGASO_TEST_LABELS (a ctest label regex: only
-# those modules' tests), PEGASO_TEST_EXCLUDE (a ctest label regex: not those).
+# those modules' tests), PEGASO_TEST_EXCLUDE (a ctest label regex: not those),
+# PEGASO_TEST_EXCLUDE_NAMES (a ctest test-name regex: not those).
 set -euo pipefail
 mode=${1:-}
 case "$mode" in run|test) ;; *) echo "usage: bench/quickstart.sh run|test" >&2; exit 2;; esac
@@ -58,5 +59,6 @@ else
   labels=()
   [ -n "${PEGASO_TEST_LABELS:-}" ] && labels=(-L "$PEGASO_TEST_LABELS")
   [ -n "${PEGASO_TEST_EXCLUDE:-}" ] && labels+=(-LE "$PEGASO_TEST_EXCLUDE")
+  [ -n "${PEGASO_TEST_EXCLUDE_NAMES:-}" ] && labels+=(-E "$PEGASO_TEST_EXCLUDE_NAMES")
   ctest --test-dir "$build" --output-on-failure -j "$(nproc)" "${labels[@]}"
 fi
