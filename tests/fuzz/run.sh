@@ -37,7 +37,11 @@ echo "fuzz: build took $((SECONDS - start)) s"
 
 bash tests/fuzz/seeds.sh "$build/seeds"
 failed=0
-flags=(-timeout=5 -rss_limit_mb=2048)
+# A timeout flags a hang. Loading a scenario proves its goal reachable by a
+# search bounded at 20000 states: half a second in a release build on a
+# variant of large.yaml with its goal on an initial tower's landmark, 25 s in
+# this instrumented -O1 build; a full budget is about twice that.
+flags=(-timeout=120 -rss_limit_mb=2048)
 
 # Every regression input, then every seed, once and whole (no max_len cut).
 # Regressions are named <fuzzer>.<anything>.
