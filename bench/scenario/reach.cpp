@@ -2,7 +2,6 @@
 // "Reaching the goal").
 
 #include "bench/scenario/yaml.h"
-#include "controller/golog/parser.h"
 #include "controller/golog/reachability.h"
 #include "controller/golog/task_choice.h"
 #include "reasoning/error.h"

@@ -9,6 +9,14 @@ namespace pegaso::golog {
 
 namespace {
 
+// The tasks a search uses: the library's, less its fallbacks unless allowed.
+std::vector<int> searchedTasks(const Library& lib, bool fallbacks) {
+  std::vector<int> out;
+  for (int proc : lib.tasks())
+    if (fallbacks || !lib.procs()[proc].fallback) out.push_back(proc);
+  return out;
+}
+
 // A state met by the search: how it was reached (its parent's index, -1 for
 // the start) and its depth in tasks.
 struct Node {
@@ -37,7 +45,7 @@ std::string deadEndWhy(const Domain& d, const Goal& goal, const State& s) {
 class Search {
  public:
   Search(const Library& lib, const Goal& goal, const ReachLimits& limits)
-      : lib_(lib), goal_(goal), limits_(limits) {}
+      : lib_(lib), goal_(goal), limits_(limits), tasks_(searchedTasks(lib, limits.fallbacks)) {}
 
   Reachability run(const State& initial) {
     add(initial, -1, {});
@@ -56,8 +64,7 @@ class Search {
   // Adds the successors of node i; false once max_states is passed.
   bool expand(int i) {
     bool any = false;
-    for (int proc : lib_.tasks()) {
-      if (lib_.procs()[proc].fallback && !limits_.fallbacks) continue;
+    for (int proc : tasks_) {
       const std::string& name = lib_.procs()[proc].name;
       Traces t = doProc(lib_, goal_, proc, {}, nodes_[i].state, limits_.limits);
       for (Trace& tr : t.traces) {
@@ -122,6 +129,7 @@ class Search {
   const Library& lib_;
   const Goal& goal_;
   ReachLimits limits_;
+  std::vector<int> tasks_;
   std::vector<Node> nodes_;
   std::unordered_map<State, int, StateHash> index_;
   std::vector<int> dead_ends_;
@@ -152,12 +160,13 @@ std::vector<State> shortestFirstSteps(const Library& lib, const Goal& goal, cons
   std::vector<int> depth{0};
   std::unordered_map<State, int, StateHash> index{{initial, 0}};
   std::vector<int> level{0}, goals;
+  const std::vector<int> tasks = searchedTasks(lib, limits.fallbacks);
   bool over = false;
   for (int d = 0; goals.empty() && !over && !level.empty() && d < limits.max_tasks; ++d) {
     std::vector<int> next;
     for (int i : level)
-      for (int proc : lib.tasks()) {
-        if (over || (lib.procs()[proc].fallback && !limits.fallbacks)) continue;
+      for (int proc : tasks) {
+        if (over) break;
         for (Trace& tr : doProc(lib, goal, proc, {}, states[i], limits.limits).traces) {
           if (over) break;
           auto [it, added] = index.emplace(tr.final, static_cast<int>(states.size()));
@@ -203,9 +212,10 @@ std::vector<State> stepsOutOfTheFallbacks(const Library& lib, const Goal& goal,
   std::vector<State> states{initial};
   std::vector<int> first{-1}, depth{0};
   std::unordered_map<State, int, StateHash> index{{initial, 0}};
+  const std::vector<int> tasks = lib.tasks();
   for (size_t i = 0; i < states.size(); ++i) {
     if (depth[i] >= limits.max_tasks) break;
-    for (int proc : lib.tasks())
+    for (int proc : tasks)
       for (Trace& tr : doProc(lib, goal, proc, {}, states[i], limits.limits).traces) {
         auto [it, added] = index.emplace(tr.final, static_cast<int>(states.size()));
         if (!added) continue;

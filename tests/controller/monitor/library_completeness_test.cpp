@@ -1,19 +1,13 @@
 // The shipped task library finishes what can be finished: under ideal
 // outcomes the monitor's own choice of tasks reaches the goal whenever the
 // plain search over single moveTo moves does (library_oracle.h), exhaustively
-// over small worlds and on random larger ones.
+// over small worlds (random larger ones: library_moves_test.cpp).
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <functional>
-#include <optional>
-#include <random>
 #include <string>
-#include <unordered_map>
 
 #include "controller/golog/reachability.h"
-#include "controller/golog/task_choice.h"
-#include "controller/monitor/monitor.h"
 #include "library_oracle.h"
 
 namespace pegaso {
