@@ -81,6 +81,22 @@ Plan parsePlan(const Domain& d, std::string_view text) {
   return plan;
 }
 
+namespace {
+
+// Whether x put on y (a landmark, or a payload on the pallet) makes a stack
+// the arm builds there.
+bool stackFits(const Domain& d, const State& s, int x, PlaceId y) {
+  double stack = d.height(x);
+  PlaceId p = y;
+  for (int guard = 0; d.isPayload(p) && guard <= d.numPayloads(); ++guard) {
+    stack += d.height(p);
+    p = s.support(p);
+  }
+  return d.stackFits(p, stack);
+}
+
+}  // namespace
+
 bool poss(const Domain& d, const State& s, const Action& a) {
   const bool empty_hand = s.holding() == State::kNone;
   switch (a.type) {
@@ -95,8 +111,10 @@ bool poss(const Domain& d, const State& s, const Action& a) {
     case ActionType::kMoveTo:
       if (!d.isPayload(a.x) || s.holding() != a.x || a.y == a.x) return false;
       if (!d.isLandmark(a.y) && !(d.isPayload(a.y) && s.onPallet(d, a.y))) return false;
-      // Nothing rests on a sphere or an ellipsoid.
-      return d.flatTop(a.y) && s.clear(a.y);
+      // Nothing rests on a sphere or an ellipsoid, and no stack grows past
+      // what the arm builds where it stands.
+      if (!d.flatTop(a.y) || !s.clear(a.y)) return false;
+      return stackFits(d, s, a.x, a.y);
   }
   return false;
 }

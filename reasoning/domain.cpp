@@ -28,8 +28,27 @@ Domain Domain::fromScenario(const Scenario& s) {
     c.push_back(x.color);
     flat.push_back(hasFlatTop(x.shape));
   }
-  for (auto& x : s.landmarks) l.push_back(x.name);
-  return Domain(std::move(p), std::move(l), std::move(c), std::move(flat));
+  std::vector<double> heights, limits;
+  for (auto& x : s.payloads) heights.push_back(2 * x.halfHeight());
+  for (auto& x : s.landmarks) {
+    l.push_back(x.name);
+    limits.push_back(x.max_stack);
+  }
+  Domain d(std::move(p), std::move(l), std::move(c), std::move(flat));
+  d.setStacks(std::move(heights), std::move(limits));
+  return d;
+}
+
+void Domain::setStacks(std::vector<double> heights, std::vector<double> max_stacks) {
+  if (heights.size() != payloads_.size() || max_stacks.size() != landmarks_.size())
+    throw std::logic_error("Domain: one height per payload, one limit per landmark");
+  heights_ = std::move(heights);
+  max_stacks_ = std::move(max_stacks);
+}
+
+bool Domain::stackFits(PlaceId l, double stack) const {
+  // A millimetre's tenth of slack: limits and heights are written in metres.
+  return max_stacks_.empty() || !isLandmark(l) || stack <= max_stacks_[l - numPayloads()] + 1e-4;
 }
 
 std::optional<PlaceId> Domain::find(const std::string& name) const {

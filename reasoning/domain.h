@@ -21,7 +21,8 @@ class Domain {
   // every payload has a flat top).
   Domain(std::vector<std::string> payloads, std::vector<std::string> landmarks,
          std::vector<Rgb> colors = {}, std::vector<bool> flat_tops = {});
-  // Colours and flat tops from the payloads' descriptions (hasFlatTop).
+  // Colours, flat tops, payload heights and landmarks' stack limits from
+  // the scenario (hasFlatTop, PayloadSpec::halfHeight, LandmarkSpec::max_stack).
   static Domain fromScenario(const Scenario& s);
 
   int numPayloads() const { return static_cast<int>(payloads_.size()); }
@@ -44,11 +45,19 @@ class Domain {
   // Whether a payload may be put on y: a landmark, or a payload whose top
   // is flat (a static fact of its shape: docs/theory.md, "Control actions").
   bool flatTop(PlaceId y) const;
+  // A payload's height (m; 0 in a domain without heights) and whether a
+  // stack this high may stand on landmark l (a static fact of where l is:
+  // docs/theory.md, "Control actions"; always in a domain without limits).
+  double height(PlaceId x) const { return heights_.empty() ? 0.0 : heights_[x]; }
+  bool stackFits(PlaceId l, double stack) const;
+  // Sets the heights (one per payload) and the stack limits (one per landmark).
+  void setStacks(std::vector<double> heights, std::vector<double> max_stacks);
 
  private:
   std::vector<std::string> payloads_, landmarks_, names_;
   std::vector<Rgb> colors_;
   std::vector<bool> flat_tops_;
+  std::vector<double> heights_, max_stacks_;
 };
 
 }  // namespace pegaso

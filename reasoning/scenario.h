@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -44,6 +45,10 @@ struct LandmarkSpec {
   std::string name;
   std::array<double, 2> at{0, 0};
   std::array<double, 2> size{0.04, 0.04};  // half-extent
+  // The highest stack the arm builds on it (m, pallet to the top payload's
+  // top): set by the loader from the arm's limits (docs/theory.md,
+  // "Control actions"); infinite, no limit, in scenarios built in code.
+  double max_stack = std::numeric_limits<double>::infinity();
   bool operator==(const LandmarkSpec&) const = default;
 };
 

@@ -1,5 +1,6 @@
 // `pegaso check SCENARIO [--resolved] [--json]`: load and validate a
 // scenario and its task file; print a summary, or the resolved YAML.
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -46,6 +47,22 @@ std::string reachText(const ScenarioFile& s) {
          " when every action succeeds (" + counted(s.reach.states, "state") + " searched)";
 }
 
+// Each landmark's stack limit (m; null: none), as the loader set it.
+nlohmann::json stacksJson(const ScenarioFile& s) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const LandmarkSpec& l : s.landmarks)
+    j[l.name] = std::isfinite(l.max_stack) ? nlohmann::json(l.max_stack) : nlohmann::json();
+  return j;
+}
+
+std::string stacksText(const ScenarioFile& s) {
+  std::string out = "stacks up to:";
+  for (const LandmarkSpec& l : s.landmarks)
+    out += " " + l.name + " " + significant(l.max_stack, 3) + " m" +
+           (&l == &s.landmarks.back() ? "" : ",");
+  return out;
+}
+
 std::string summary(const ScenarioFile& s, bool json) {
   if (json) {
     nlohmann::json j;
@@ -61,6 +78,7 @@ std::string summary(const ScenarioFile& s, bool json) {
     else
       j["goal"] = {{"formula", s.goal_formula}};
     j["tasks"] = s.tasks_path;
+    j["max_stack"] = stacksJson(s);
     j["reach"] = reachJson(s);
     return j.dump() + "\n";
   }
@@ -70,7 +88,7 @@ std::string summary(const ScenarioFile& s, bool json) {
          counted(s.landmarks.size(), "landmark") +
          "; initial: " + counted(s.initial_towers.size(), "tower") + ", " +
          std::to_string(s.initial_ground.size()) + " on ground; goal: " + goal +
-         "; tasks: " + s.tasks_path + "\n" + reachText(s) + "\nOK\n";
+         "; tasks: " + s.tasks_path + "\n" + stacksText(s) + "\n" + reachText(s) + "\nOK\n";
 }
 
 }  // namespace

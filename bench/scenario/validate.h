@@ -34,6 +34,7 @@ struct SuccessKey {
 struct ScenarioSource {
   std::string file;
   int world_line = 1, initial_line = 1;
+  int pallet_line = 0;              // 0: the default pallet, at world_line
   std::vector<int> landmark_lines;  // the line of each landmark's name
   std::vector<int> payload_lines;   // the line of each payload's name
   std::vector<WrittenTower> initial;
@@ -48,8 +49,9 @@ struct ScenarioSource {
 void validateScenario(Scenario& s, const ScenarioSource& src);
 
 // What the arm can do (sim/arm_geometry.h): payload mass and half-sizes,
-// landmark spacing, the worst-case stack at every landmark. Run by
+// landmark spacing; sets each landmark's max_stack and checks the initial
+// and goal towers and the tallest payload against it. Run by
 // validateScenario once the towers are filled in.
-void validateArmLimits(const Scenario& s, const ScenarioSource& src);
+void validateArmLimits(Scenario& s, const ScenarioSource& src);
 
 }  // namespace pegaso

@@ -1,10 +1,13 @@
 // The checks of what the arm can do physically (sim/arm_geometry.h, each
-// limit measured by tests/bench/physics/arm_limits_test.cpp): payload mass
-// and half-sizes, landmark spacing, and the worst-case stack at every
-// landmark (docs/scenario-format.md, "Validation").
+// limit measured by tests/bench/physics/arm_limits_test.cpp; the parser
+// bounds the mass): payload half-sizes, landmark spacing, and each landmark's stack limit, set
+// in the scenario and checked against its towers (docs/scenario-format.md,
+// "Validation").
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "bench/scenario/validate.h"
 #include "reasoning/error.h"
@@ -22,11 +25,6 @@ void payloads(const Scenario& s, const ScenarioSource& src) {
   for (size_t i = 0; i < s.payloads.size(); ++i) {
     const PayloadSpec& p = s.payloads[i];
     const int line = src.payload_lines[i];
-    if (p.mass > sim::kMaxPayloadMass + kEps)
-      throw InputError("payload " + p.name + " weighs " + significant(p.mass, 6) +
-                           " kg, more than the arm carries (at most " +
-                           significant(sim::kMaxPayloadMass, 6) + " kg)",
-                       src.file, line);
     const int k = static_cast<int>(p.shape);
     const double lo = sim::kMinHalfSize[k], hi = sim::kMaxHalfSize[k];
     for (double h : p.size)
@@ -36,6 +34,21 @@ void payloads(const Scenario& s, const ScenarioSource& src) {
                              ": [" + significant(lo, 6) + ", " + significant(hi, 6) + "] m",
                          src.file, line);
   }
+}
+
+// The pallet leaves the arm's pedestal room: the nearest point of its
+// rectangle is at least sim::kPalletBaseClearance from the base axis.
+void pallet(const Scenario& s, const ScenarioSource& src) {
+  double near[2];
+  for (int k = 0; k < 2; ++k) {
+    const double lo = s.pallet.at[k] - s.pallet.size[k] / 2, hi = lo + s.pallet.size[k];
+    near[k] = lo > 0 ? lo : hi < 0 ? -hi : 0;
+  }
+  const double d = std::hypot(near[0], near[1]);
+  if (d >= sim::kPalletBaseClearance - kEps) return;
+  throw InputError("the pallet comes " + m(d) + " from the arm's base axis; it must keep " +
+                       m(sim::kPalletBaseClearance) + " clear of it (the arm's pedestal)",
+                   src.file, src.pallet_line > 0 ? src.pallet_line : src.world_line);
 }
 
 // The widest footprint half-extent of any payload, at least kSpacingPayloadHalf.
@@ -68,48 +81,75 @@ void spacing(const Scenario& s, const ScenarioSource& src) {
 
 double height(const Scenario& s, const std::string& p) { return 2 * s.payload(p)->halfHeight(); }
 
-// The worst-case stack: the highest initial or goal tower with the tallest
-// payload not in it put on top (none on a round top), or the tallest payload
-// alone. `why` says which.
-double worstStack(const Scenario& s, std::string& why) {
-  double worst = 0;
-  for (const auto& p : s.payloads)
-    if (2 * p.halfHeight() > worst) worst = 2 * p.halfHeight(), why = p.name + " alone";
-  auto consider = [&](const Tower& t, const char* where) {
-    double h = 0, extra = 0;
-    std::string on;
-    for (const auto& p : t.second) h += height(s, p);
-    if (hasFlatTop(s.payload(t.second.back())->shape))
-      for (const auto& p : s.payloads)
-        if (std::find(t.second.begin(), t.second.end(), p.name) == t.second.end() &&
-            2 * p.halfHeight() > extra)
-          extra = 2 * p.halfHeight(), on = p.name;
-    if (h + extra <= worst) return;
-    worst = h + extra;
-    why = std::string("the ") + where + " tower on " + t.first + ", " + m(h) +
-          (on.empty() ? "" : ", with " + on + " put on it");
-  };
-  for (const auto& t : s.initial_towers) consider(t, "initial");
-  for (const auto& t : s.goal_towers) consider(t, "goal");
-  return worst;
+// Each landmark's stack limit: the arm's at its distance from the base, or
+// less where it stands in front of a landmark farther out (sim::shadowHeight).
+// `why` says, per landmark, what sets the limit.
+void setStackLimits(Scenario& s, std::vector<std::string>& why) {
+  // A wider payload blocks as a tower of 5 cm boxes further aside would.
+  const double wider = 2 * (widest(s) - sim::kSpacingPayloadHalf);
+  why.assign(s.landmarks.size(), "");
+  for (size_t i = 0; i < s.landmarks.size(); ++i) {
+    LandmarkSpec& a = s.landmarks[i];
+    a.max_stack = sim::maxStackAt(std::hypot(a.at[0], a.at[1]));
+    why[i] = m(std::hypot(a.at[0], a.at[1])) + " from the base";
+    for (const LandmarkSpec& b : s.landmarks) {
+      const double rb = std::hypot(b.at[0], b.at[1]);
+      if (&b == &a || rb == 0) continue;
+      const double ux = b.at[0] / rb, uy = b.at[1] / rb;
+      const double along = (b.at[0] - a.at[0]) * ux + (b.at[1] - a.at[1]) * uy;
+      const double off = std::abs(a.at[0] * uy - a.at[1] * ux);
+      const double h = sim::shadowHeight(rb, along, std::max(0.0, off - wider));
+      if (h >= a.max_stack) continue;
+      a.max_stack = h;
+      why[i] =
+          "in front of " + b.name + ", " + m(along) + " nearer the base on the arm's way to it";
+    }
+  }
 }
 
-void stacks(const Scenario& s, const ScenarioSource& src) {
-  std::string why;
-  const double worst = worstStack(s, why);
-  for (size_t i = 0; i < s.landmarks.size(); ++i) {
-    const auto& l = s.landmarks[i];
-    const double r = std::hypot(l.at[0], l.at[1]), most = sim::maxStackAt(r);
-    if (worst <= most + kEps) continue;
-    throw InputError("landmark " + l.name + ", " + m(r) + " from the base, holds stacks up to " +
-                         m(most) + " high; the worst-case stack is " + m(worst) + " (" + why + ")",
+double towerHeight(const Scenario& s, const Tower& t) {
+  double h = 0;
+  for (const auto& p : t.second) h += height(s, p);
+  return h;
+}
+
+// Every initial and goal tower fits its landmark's limit, and the tallest
+// payload fits every landmark's: the theory's moveTo keeps every other stack
+// within them (docs/theory.md, "Control actions").
+void stacks(Scenario& s, const ScenarioSource& src) {
+  std::vector<std::string> why;
+  setStackLimits(s, why);
+  auto index = [&](const std::string& l) {
+    for (size_t i = 0; i < s.landmarks.size(); ++i)
+      if (s.landmarks[i].name == l) return i;
+    return s.landmarks.size();
+  };
+  auto refuse = [&](size_t i, const std::string& what, double h) {
+    const LandmarkSpec& l = s.landmarks[i];
+    throw InputError("landmark " + l.name + " holds stacks up to " + m(l.max_stack) + " high (" +
+                         why[i] + "); " + what + " is " + m(h) + " high",
                      src.file, src.landmark_lines[i]);
-  }
+  };
+  std::string tallest;
+  double most = 0;
+  for (const auto& p : s.payloads)
+    if (2 * p.halfHeight() > most) most = 2 * p.halfHeight(), tallest = p.name;
+  for (size_t i = 0; i < s.landmarks.size(); ++i)
+    if (most > s.landmarks[i].max_stack + kEps) refuse(i, "payload " + tallest + " alone", most);
+  for (const auto& [towers, kind] : {std::pair{&s.initial_towers, "the initial tower on "},
+                                     std::pair{&s.goal_towers, "the goal tower on "}})
+    for (const Tower& t : *towers) {
+      const size_t i = index(t.first);
+      const double h = towerHeight(s, t);
+      if (i < s.landmarks.size() && h > s.landmarks[i].max_stack + kEps)
+        refuse(i, kind + t.first, h);
+    }
 }
 
 }  // namespace
 
-void validateArmLimits(const Scenario& s, const ScenarioSource& src) {
+void validateArmLimits(Scenario& s, const ScenarioSource& src) {
+  pallet(s, src);
   payloads(s, src);
   spacing(s, src);
   stacks(s, src);

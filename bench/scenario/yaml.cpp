@@ -18,6 +18,7 @@
 #include "reasoning/domain.h"
 #include "reasoning/error.h"
 #include "reasoning/text.h"
+#include "sim/arm_geometry.h"
 
 namespace pegaso {
 namespace {
@@ -55,7 +56,6 @@ constexpr double kMinTimestep = 1e-4, kMaxTimestep = 0.01;  // s: the arm and co
 constexpr double kMaxGravity = 20;                          // m/s^2, magnitude
 constexpr int kMinImageSide = 16, kMaxImageSide = 4096;     // pixels, the offscreen buffer
 constexpr double kMaxHalfSize = 0.1;                        // m, a payload's half-size
-constexpr double kMaxMass = 5;                              // kg, a payload
 constexpr double kMaxPalletSide = 2;                        // m
 constexpr int kMaxTasks = 1000, kMaxDepth = 100, kMaxTraces = 100000, kMaxLooks = 100;
 constexpr size_t kMaxNameLength = 64;
@@ -149,6 +149,7 @@ class Parser {
     src_.world_line = f.line();
     auto e = f.entries({"pallet", "landmarks", "payloads"}, {"landmarks", "payloads"});
     if (auto* p = find(e, "pallet")) {
+      src_.pallet_line = p->line();
       auto pe = p->entries({"at", "size"}, {});
       if (auto* a = find(pe, "at")) s_.pallet.at = toArray<2>(a->numbers(2));
       if (auto* z = find(pe, "size")) {
@@ -198,7 +199,8 @@ class Parser {
       p.size[i] = within(size.items()[i], v[i], 0.0, kMaxHalfSize, " m", "what the gripper holds");
     color(*find(e, "color"), p);
     if (auto* m = find(e, "mass"))
-      p.mass = within(*m, m->positive(), 0.0, kMaxMass, " kg", "what the arm lifts");
+      p.mass = within(*m, m->positive(), 0.0, sim::kMaxPayloadMass, " kg",
+                      "the heaviest the arm carries to every landmark");
     return p;
   }
 

@@ -23,7 +23,8 @@ using ::testing::StartsWith;
 
 constexpr int kPayloads = 32, kLandmarks = 12, kTowers = 6;
 
-// 32 payloads in six towers on l1..l6 of a 4 x 3 grid of landmarks, 0.15 m apart.
+// 32 payloads in six towers on l1..l6 of a 4 x 3 grid of landmarks, 0.15 m apart
+// (2 cm boxes: the towers stay below the stack limits of the rows in front).
 std::string bigScenario() {
   std::string y =
       "name: big\nworld:\n  pallet: {at: [0.525, 0.00], size: [0.65, 0.60]}\n"
@@ -35,7 +36,7 @@ std::string bigScenario() {
   y += "  payloads:\n";
   for (int p = 0; p < kPayloads; ++p)
     y += "    - {name: p" + std::to_string(p + 1) +
-         ", shape: box, size: [0.015, 0.015, 0.015], color: " + (p % 2 ? "red" : "blue") + "}\n";
+         ", shape: box, size: [0.01, 0.01, 0.01], color: " + (p % 2 ? "red" : "blue") + "}\n";
   y += "initial:\n";
   for (int t = 0; t < kTowers; ++t) {
     y += "  l" + std::to_string(t + 1) + ": [";

@@ -145,5 +145,61 @@ TEST(ArmLimits, TheHighestStackIsPlacedAtBothEndsOfTheReach) {
   EXPECT_EQ(stackPlan(0.80, 0.0, sim::maxStackAt(0.80)), "");
 }
 
+// A tower of n 5 cm boxes `along` metres nearer the base than a bare
+// landmark `r` from it (straight out), `aside` metres off the line; a box
+// put on the bare landmark and taken back.
+std::string pastATower(double r, double along, double aside, int n) {
+  std::vector<PayloadSpec> boxes;
+  Tower tower{"l1", {}};
+  for (int i = 1; i <= n + 1; ++i) {
+    boxes.push_back(payload("p" + std::to_string(i), Shape::kBox, kBox));
+    if (i <= n) tower.second.push_back("p" + std::to_string(i));
+  }
+  const std::string last = "p" + std::to_string(n + 1);
+  std::vector<Tower> towers{{"l3", {last}}};
+  if (n > 0) towers.push_back(tower);
+  const ScenarioFile s =
+      scene({{"l1", r - along, aside}, {"l2", r, 0.0}, {"l3", 0.3, -0.42}}, boxes, towers);
+  return act(s, carry(last, "l2") + carry(last, "l3"));
+}
+
+TEST(ArmLimits, ATowerInFrontAtItsShadowHeightLeavesTheArmItsWay) {
+  struct Cell {
+    double r, along, aside;
+  };
+  // Points of sim::kShadowHeight across its bands, radii and distances: the
+  // tower at the table's height leaves the arm its way, one box more blocks it.
+  for (const Cell& c :
+       {Cell{0.80, 0.14, 0.0}, Cell{0.80, 0.25, 0.0}, Cell{0.70, 0.50, 0.0}, Cell{0.60, 0.45, 0.0},
+        Cell{0.80, 0.60, 0.04}, Cell{0.70, 0.14, 0.12}, Cell{0.80, 0.20, 0.16}}) {
+    const double h = sim::shadowHeight(c.r, c.along, c.aside);
+    const int n = static_cast<int>(std::lround(h / 0.05));
+    const std::string where = std::to_string(c.r) + " m, " + std::to_string(c.along) + " along, " +
+                              std::to_string(c.aside) + " aside";
+    EXPECT_EQ(pastATower(c.r, c.along, c.aside, n), "") << where << ", " << n << " boxes";
+    EXPECT_NE(pastATower(c.r, c.along, c.aside, n + 1), "") << where << ", " << n + 1;
+  }
+  // A landmark 0.15 m out, straight in front of one at 0.80 m, holds nothing.
+  EXPECT_EQ(sim::shadowHeight(0.80, 0.65, 0.0), 0.0);
+  EXPECT_NE(pastATower(0.80, 0.65, 0.0, 1), "");
+  // 20 cm aside, nothing blocks.
+  EXPECT_EQ(sim::shadowHeight(0.80, 0.60, 0.20), sim::kNoShadow);
+  EXPECT_EQ(pastATower(0.80, 0.60, 0.20, 4), "");
+}
+
+// The pallet's near edge straight in front of the base, at `edge` metres:
+// a payload carried to a landmark at 0.15 m and to one at 0.45 m.
+std::string nearEdge(double edge) {
+  const ScenarioFile s =
+      scene({{"l1", 0.45, -0.1}, {"l2", 0.45, 0.1}, {"l3", 0.15, 0.0}},
+            {payload("p1", Shape::kBox, kBox)}, {{"l1", {"p1"}}}, {{edge + 0.45, 0.0}, {0.9, 0.9}});
+  return act(s, carry("p1", "l3") + carry("p1", "l2"));
+}
+
+TEST(ArmLimits, APalletAtTheBaseClearanceLeavesTheArmFree) {
+  EXPECT_EQ(nearEdge(sim::kPalletBaseClearance), "");
+  EXPECT_NE(nearEdge(0.06), "");  // the pallet under the pedestal
+}
+
 }  // namespace
 }  // namespace pegaso::physics
