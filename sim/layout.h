@@ -18,11 +18,11 @@ constexpr double kGroundClearance = 0.02;
 
 // Body centre of every payload (scenario order), upright and axis-aligned,
 // resting exactly on its support. Towers stand centred on their landmarks.
-// Ground payloads are drawn uniformly from the pallet surface that is within
-// the arm's reach (kArmMinReach + 0.05 .. kArmMaxReach - 0.05 from the base)
-// and keeps kGroundClearance from every slot and payload, by rejection from
-// a std::mt19937_64 seeded with `seed`. Throws InputError (naming the
-// scenario file) when a ground payload finds no room.
+// Ground payloads go where a fallen one may come to rest (freeGroundSpot of
+// sim/realise_ground.h: within the arm's reach, with room for the gripper
+// beside every slot and payload), drawn by rejection from a std::mt19937_64
+// seeded with `seed`. Throws InputError (naming the scenario file) when a
+// ground payload finds no room.
 std::vector<Vec3> initialPositions(const Scenario& s, uint64_t seed);
 
 }  // namespace pegaso::sim

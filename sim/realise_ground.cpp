@@ -28,6 +28,12 @@ double restingHalfHeight(const World& w, int x) {
   }
 }
 
+double footprintRadius(const PayloadSpec& p) {
+  return p.shape == Shape::kCylinder || p.shape == Shape::kSphere
+             ? p.size[0]
+             : std::hypot(p.size[0], p.size[1]);
+}
+
 double footprintRadius(const World& w, int x) {
   const mjtNum* s = geomSize(w, x);
   switch (w.model()->geom_type[w.index().payload_geom[x]]) {

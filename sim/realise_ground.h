@@ -20,6 +20,8 @@ struct Disc {
 // standing upright, from its geom in the model.
 double restingHalfHeight(const World& w, int x);
 double footprintRadius(const World& w, int x);
+// The same from a payload's description, before there is a model.
+double footprintRadius(const PayloadSpec& p);
 
 // The footprints of every payload but `except`, where they are now (a held
 // payload is in the air and takes no room).
