@@ -10,6 +10,7 @@
 
 #include "bench/physics/acting.h"
 #include "sim/arm_geometry.h"
+#include "sim/realise_ground.h"
 #include "tests/fixtures/world.h"
 
 namespace pegaso::physics {
@@ -199,6 +200,30 @@ std::string nearEdge(double edge) {
 TEST(ArmLimits, APalletAtTheBaseClearanceLeavesTheArmFree) {
   EXPECT_EQ(nearEdge(sim::kPalletBaseClearance), "");
   EXPECT_NE(nearEdge(0.06), "");  // the pallet under the pedestal
+}
+
+// A bare spot (a landmark of 3 cm half-size standing in for free ground)
+// `d` from the centre of a tower of five 5 cm boxes at 0.45 m: beside it
+// (tangentially) or nearer the base. A box put there and taken back.
+std::string besideATower(bool nearer, double d) {
+  std::vector<PayloadSpec> boxes;
+  for (const char* p : {"p1", "p2", "p3", "p4", "p5", "p6"})
+    boxes.push_back(payload(p, Shape::kBox, kBox));
+  const ScenarioFile s = scene({{"l1", 0.45, 0.0, 0.03},
+                                {"l2", nearer ? 0.45 - d : 0.45, nearer ? 0.0 : d, 0.03},
+                                {"l3", 0.3, -0.42}},
+                               boxes, {{"l1", {"p1", "p2", "p3", "p4", "p5"}}, {"l3", {"p6"}}});
+  return act(s, carry("p6", "l2") + carry("p6", "l3"));
+}
+
+TEST(ArmLimits, FreeGroundLeavesTheGripperRoomBesideATower) {
+  // freeGroundSpot's nearest ground centre to a 4 cm slot's: the slot, the
+  // tool's radius and the grasp room (sim/realise_ground.h).
+  const double nearest = 0.04 + sim::kToolRadius + sim::kGraspRoom;
+  EXPECT_EQ(besideATower(false, nearest), "");
+  EXPECT_EQ(besideATower(true, nearest), "");
+  EXPECT_NE(besideATower(false, 0.08), "");
+  EXPECT_NE(besideATower(true, 0.08), "");
 }
 
 }  // namespace
