@@ -34,10 +34,14 @@ std::vector<Vec3> initialPositions(const Scenario& s, uint64_t seed) {
   std::vector<Disc> taken;
   for (const auto& l : s.landmarks)
     places.landmarks.push_back({l.at[0], l.at[1], l.size[0], l.size[1]});
-  for (const auto& [landmark, stack] : s.initial_towers)
-    for (const auto& name : stack)
+  for (const auto& [landmark, stack] : s.initial_towers) {
+    double top = 0;
+    for (const auto& name : stack) {
+      top += 2 * s.payloads[index(name)].halfHeight();
       taken.push_back({s.landmark(landmark)->at[0], s.landmark(landmark)->at[1],
-                       footprintRadius(s.payloads[index(name)])});
+                       footprintRadius(s.payloads[index(name)]), top});
+    }
+  }
   std::mt19937_64 rng(seed);
   for (const auto& name : s.initial_ground) {
     const size_t i = index(name);

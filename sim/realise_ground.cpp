@@ -50,7 +50,8 @@ std::vector<Disc> payloadFootprints(const World& w, int except) {
   for (int x = 0; x < w.domain().numPayloads(); ++x) {
     if (x == except || x == w.held()) continue;
     PayloadExtent e = w.payloadExtent(x);
-    out.push_back({e.centre[0], e.centre[1], footprintRadius(w, x)});
+    out.push_back(
+        {e.centre[0], e.centre[1], footprintRadius(w, x), e.top - w.index().places.pallet_top});
   }
   return out;
 }
@@ -70,10 +71,14 @@ bool isFreeGround(const Places& places, double radius, const std::vector<Disc>& 
         const double dy = std::max(std::abs(y - l.y) - l.hy, 0.0);
         return std::hypot(dx, dy) > grasped + kGraspRoom;
       });
-  // Apart enough for a gripper on either of the two.
+  // Apart enough for a gripper on either of the two, and out of the shadow
+  // of every tower standing nearer the base (sim::shadowHeight).
   return off_slots && std::all_of(taken.begin(), taken.end(), [&](const Disc& d) {
            const double apart = std::max(grasped + d.r, radius + std::max(d.r, kToolRadius));
-           return std::hypot(x - d.x, y - d.y) > apart + kGraspRoom;
+           const double along = ((x - d.x) * x + (y - d.y) * y) / reach;
+           const double aside = std::abs(d.x * y - d.y * x) / reach;
+           return std::hypot(x - d.x, y - d.y) > apart + kGraspRoom &&
+                  shadowHeight(reach, along, aside) >= d.top;
          });
 }
 

@@ -14,6 +14,7 @@ namespace pegaso::sim {
 // A disc of the pallet plane that a new spot must keep clear of.
 struct Disc {
   double x = 0, y = 0, r = 0;
+  double top = 0;  // height of what stands there above the pallet's top (m)
 };
 
 // Half-height and footprint radius (of the bounding disc) of payload x
@@ -38,7 +39,9 @@ constexpr double kGraspRoom = 0.025;
 // kGroundClearance inside the pallet's edge, within the arm's reach ring
 // (kArmMinReach + 0.05 .. kArmMaxReach - 0.05), and where a gripper can come
 // down on it or on any disc in `taken` (each at least kToolRadius wide)
-// kGraspRoom clear of the other and of every landmark slot.
+// kGraspRoom clear of the other and of every landmark slot, and where no
+// disc nearer the base stands taller than the arm reaches past
+// (shadowHeight of sim/arm_geometry.h).
 bool isFreeGround(const Places& places, double radius, const std::vector<Disc>& taken, double x,
                   double y);
 
