@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 #include <utility>
 
@@ -115,6 +116,21 @@ inline double shadowHeight(double r, double along, double aside) {
   const auto [i0, i1] = bracket(kShadowRadii, r);
   const auto [j0, j1] = bracket(kShadowAlong, along);
   return std::min({t[i0][j0], t[i0][j1], t[i1][j0], t[i1][j1]});
+}
+
+// How much nearer the base a tower at (tx, ty) stands than a spot at (x, y),
+// along the line from the base to the spot (0 < |(x, y)|).
+inline double nearerAlong(double tx, double ty, double x, double y) {
+  return ((x - tx) * x + (y - ty) * y) / std::hypot(x, y);
+}
+
+// The tallest tower that may stand at (tx, ty) and leave the arm its way to
+// a bare spot at (x, y): shadowHeight on the line from the base to the
+// spot, `wider` taken off the distance aside (wider payloads block as
+// towers of 5 cm boxes further aside would).
+inline double shadowOver(double tx, double ty, double x, double y, double wider = 0) {
+  const double aside = std::abs(tx * y - ty * x) / std::hypot(x, y);
+  return shadowHeight(std::hypot(x, y), nearerAlong(tx, ty, x, y), std::max(0.0, aside - wider));
 }
 
 }  // namespace pegaso::sim

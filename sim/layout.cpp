@@ -15,7 +15,9 @@ std::vector<Vec3> initialPositions(const Scenario& s, uint64_t seed) {
       if (s.payloads[i].name == name) return i;
     throw InputError("unknown payload '" + name + "' in the initial state", s.file);
   };
-  // Towers: each payload centred on the landmark, on top of the one below.
+  // Towers: each payload centred on the landmark, on top of the one below;
+  // each takes ground room at its landmark up to its top (freeGroundSpot).
+  std::vector<Disc> taken;
   for (const auto& [landmark, stack] : s.initial_towers) {
     const LandmarkSpec* l = s.landmark(landmark);
     if (!l) throw InputError("unknown landmark '" + landmark + "' in the initial state", s.file);
@@ -25,23 +27,14 @@ std::vector<Vec3> initialPositions(const Scenario& s, uint64_t seed) {
       double h = s.payloads[i].halfHeight();
       pos[i] = {l->at[0], l->at[1], z + h};
       z += 2 * h;
+      taken.push_back({l->at[0], l->at[1], footprintRadius(s.payloads[i]), z});
     }
   }
-  // Ground: where a fallen payload may come to rest (freeGroundSpot), the
-  // towers' payloads taking their landmarks' centres.
+  // Ground: where a fallen payload may come to rest.
   Places places;
   places.pallet = {s.pallet.at[0], s.pallet.at[1], s.pallet.size[0] / 2, s.pallet.size[1] / 2};
-  std::vector<Disc> taken;
   for (const auto& l : s.landmarks)
     places.landmarks.push_back({l.at[0], l.at[1], l.size[0], l.size[1]});
-  for (const auto& [landmark, stack] : s.initial_towers) {
-    double top = 0;
-    for (const auto& name : stack) {
-      top += 2 * s.payloads[index(name)].halfHeight();
-      taken.push_back({s.landmark(landmark)->at[0], s.landmark(landmark)->at[1],
-                       footprintRadius(s.payloads[index(name)]), top});
-    }
-  }
   std::mt19937_64 rng(seed);
   for (const auto& name : s.initial_ground) {
     const size_t i = index(name);

@@ -75,10 +75,8 @@ bool isFreeGround(const Places& places, double radius, const std::vector<Disc>& 
   // of every tower standing nearer the base (sim::shadowHeight).
   return off_slots && std::all_of(taken.begin(), taken.end(), [&](const Disc& d) {
            const double apart = std::max(grasped + d.r, radius + std::max(d.r, kToolRadius));
-           const double along = ((x - d.x) * x + (y - d.y) * y) / reach;
-           const double aside = std::abs(d.x * y - d.y * x) / reach;
            return std::hypot(x - d.x, y - d.y) > apart + kGraspRoom &&
-                  shadowHeight(reach, along, aside) >= d.top;
+                  shadowOver(d.x, d.y, x, y) >= d.top;
          });
 }
 

@@ -93,16 +93,13 @@ void setStackLimits(Scenario& s, std::vector<std::string>& why) {
     a.max_stack = sim::maxStackAt(std::hypot(a.at[0], a.at[1]));
     why[i] = m(std::hypot(a.at[0], a.at[1])) + " from the base";
     for (const LandmarkSpec& b : s.landmarks) {
-      const double rb = std::hypot(b.at[0], b.at[1]);
-      if (&b == &a || rb == 0) continue;
-      const double ux = b.at[0] / rb, uy = b.at[1] / rb;
-      const double along = (b.at[0] - a.at[0]) * ux + (b.at[1] - a.at[1]) * uy;
-      const double off = std::abs(a.at[0] * uy - a.at[1] * ux);
-      const double h = sim::shadowHeight(rb, along, std::max(0.0, off - wider));
+      if (&b == &a) continue;  // every landmark is off the base axis (the reach check)
+      const double h = sim::shadowOver(a.at[0], a.at[1], b.at[0], b.at[1], wider);
       if (h >= a.max_stack) continue;
       a.max_stack = h;
-      why[i] =
-          "in front of " + b.name + ", " + m(along) + " nearer the base on the arm's way to it";
+      why[i] = "in front of " + b.name + ", " +
+               m(sim::nearerAlong(a.at[0], a.at[1], b.at[0], b.at[1])) +
+               " nearer the base on the arm's way to it";
     }
   }
 }
@@ -119,11 +116,6 @@ double towerHeight(const Scenario& s, const Tower& t) {
 void stacks(Scenario& s, const ScenarioSource& src) {
   std::vector<std::string> why;
   setStackLimits(s, why);
-  auto index = [&](const std::string& l) {
-    for (size_t i = 0; i < s.landmarks.size(); ++i)
-      if (s.landmarks[i].name == l) return i;
-    return s.landmarks.size();
-  };
   auto refuse = [&](size_t i, const std::string& what, double h) {
     const LandmarkSpec& l = s.landmarks[i];
     throw InputError("landmark " + l.name + " holds stacks up to " + m(l.max_stack) + " high (" +
@@ -139,10 +131,9 @@ void stacks(Scenario& s, const ScenarioSource& src) {
   for (const auto& [towers, kind] : {std::pair{&s.initial_towers, "the initial tower on "},
                                      std::pair{&s.goal_towers, "the goal tower on "}})
     for (const Tower& t : *towers) {
-      const size_t i = index(t.first);
+      const size_t i = s.landmark(t.first) - s.landmarks.data();
       const double h = towerHeight(s, t);
-      if (i < s.landmarks.size() && h > s.landmarks[i].max_stack + kEps)
-        refuse(i, kind + t.first, h);
+      if (h > s.landmarks[i].max_stack + kEps) refuse(i, kind + t.first, h);
     }
 }
 
