@@ -14,11 +14,12 @@ case "$mode" in run|test) ;; *) echo "usage: bench/quickstart.sh run|test" >&2; 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
 
-# What pegaso needs (gnuplot draws the plots of pegaso mc's report.html at run time);
+# What pegaso needs (FFmpeg's libraries encode the clips of pegaso run; gnuplot draws
+# the plots of pegaso mc's report.html at run time);
 # the tests and benchmarks need GoogleTest and Google Benchmark too.
 packages=(g++ cmake make pkg-config libmujoco-dev libosmesa6-dev libopencv-dev libfcl-dev
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libspng-dev
-  gnuplot-nox)
+  libavcodec-dev libavformat-dev libswscale-dev gnuplot-nox)
 # report.html's test opens the page in headless Chromium and reads it with python3;
 # bench/slurm's test starts a private Slurm cluster (slurm-wlm, munge).
 [ "$mode" = test ] && packages+=(libgtest-dev libgmock-dev libbenchmark-dev chromium python3

@@ -39,7 +39,8 @@ struct Frame {
   int width = 0, height = 0;
   std::vector<uint8_t> rgb;  // 3 bytes a pixel, R G B; pixel (c, r) at 3 (r width + c)
   // Depth Z of the surface seen at each pixel (metres along the optical
-  // axis, not along the ray); +infinity where nothing is.
+  // axis, not along the ray); +infinity where nothing is. Empty for a frame
+  // rendered without depth (sim/renderer.h).
   std::vector<float> depth;
   CameraModel camera;
 

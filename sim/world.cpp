@@ -40,6 +40,8 @@ void World::advance(int n) {
     for (int j = 0; j < kArmJoints; ++j) d->qfrc_applied[index_.arm_dof[j]] = bias_[j];
     mj_step(m, d);
     for (int j = 0; j < kArmJoints; ++j) bias_[j] = d->qfrc_bias[index_.arm_dof[j]];
+    ++steps_;
+    if (watcher_) watcher_(*this);
   }
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,13 @@ class World {
   // mj_forward, keeping the warm start and qpos as mj_step left them:
   // poses and contacts match qpos.
   void sync();
+  // Called after every physics step of advance() and step() (with data()'s
+  // poses and contacts as mj_step left them, one step old) until replaced;
+  // an empty function calls nothing. What it does must not change the
+  // data's physics (rendering reads it): a run watched this way is the
+  // same run, bit for bit. The steps counted from the world's creation.
+  void watchSteps(std::function<void(World&)> watcher) { watcher_ = std::move(watcher); }
+  long steps() const { return steps_; }
   // kSettleSteps steps, letting the payloads come to rest.
   void settle() { step(kSettleSteps); }
   // True when physics can no longer be trusted: it diverged (a bad
@@ -106,6 +114,8 @@ class World {
   ModelIndex index_;
   std::array<double, kArmJoints> bias_{};  // the gravity compensation applied next
   std::vector<mjtNum> scratch_;            // for step()
+  std::function<void(World&)> watcher_;
+  long steps_ = 0;
 };
 
 }  // namespace pegaso::sim

@@ -7,7 +7,8 @@
 // from the data the action started from, plus a render of every camera from
 // the data of each observation (sim::Renderer::render: scene update, draw,
 // read-back, row flip and metric depth). total_s is the run's wall time less
-// the copying of the data (the Time column includes it). Then the model
+// the copying of the data (the Time column includes it). The same run,
+// filmed and not (what clips cost). Then the model
 // world's runs per second (controller/monitor/model_world.h): the same loop
 // with no simulator. Quote the medians of the repetitions.
 #include <benchmark/benchmark.h>
@@ -138,6 +139,50 @@ BENCHMARK(BM_ClosedLoopPhysics)
     ->Repetitions(5)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();  // llvmpipe rasterises on worker threads
+
+// The same run with every task filmed (bench/physics/clips.h) or not
+// (argument 1 or 0), nothing copied: what filming costs against the run's
+// physics. filming_s is the filming's own time (rendering, encoding),
+// clip_kb the size of the run's clips.
+void BM_ClosedLoopClips(benchmark::State& state) {
+  const fixtures::ClosedLoop& loop = expressPallet();
+  const bool filmed = state.range(0) != 0;
+  double wall = 0, physics = 0, filming = 0, bytes = 0, frames = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto world = std::make_unique<physics::PhysicsWorld>(loop.s, loop.s.seed);
+    if (filmed) world->recordClips();
+    state.ResumeTiming();
+    const auto t0 = Clock::now();
+    const monitor::RunResult r = loop.run(*world, [&](const monitor::TaskRecord&) {
+      if (!filmed) return;
+      for (const physics::CameraClip& c : world->takeClips()->cameras) {
+        bytes += c.webm.size();
+        frames += c.frames;
+      }
+    });
+    wall += since(t0);
+    state.PauseTiming();
+    if (r.stop != monitor::StopReason::kGoal) state.SkipWithError("the goal was not reached");
+    physics += world->truth().seconds.physics;
+    filming += world->filmingSeconds();
+    world.reset();
+    state.ResumeTiming();
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["total_s"] = wall / n;
+  state.counters["physics_s"] = physics / n;
+  state.counters["filming_s"] = filming / n;
+  state.counters["clip_kb"] = bytes / 1024 / n;
+  state.counters["clip_frames"] = frames / n;
+}
+BENCHMARK(BM_ClosedLoopClips)
+    ->Arg(0)
+    ->Arg(1)
+    ->Iterations(1)
+    ->Repetitions(5)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
 
 // Whole runs of the monitor over the model world, one seed each, by one
 // monitor as a Monte Carlo's worker runs them (it remembers its choices and

@@ -1,7 +1,8 @@
 // `pegaso exec SCENARIO --plan P [--seed N] [--json] [--out DIR] [--frames]`:
 // run a fixed plan blindly in physics with failure injection; print the
 // true history, the true final state read from physics, and every
-// realisation mismatch. `--frames` renders both cameras after each action.
+// realisation mismatch. `--frames` renders every camera after each action
+// and films each action (clips/, bench/physics/clips.h).
 // Realisation mismatches are results (exit 0); physics diverging is a
 // runtime failure (exit 1).
 #include <filesystem>
@@ -13,9 +14,11 @@
 #include <string>
 #include <vector>
 
+#include "bench/cli/clip_files.h"
 #include "bench/cli/command.h"
 #include "bench/io/output.h"
 #include "bench/physics/acting.h"
+#include "bench/physics/clip_recorder.h"
 #include "bench/physics/frame_png.h"
 #include "bench/scenario/state_json.h"
 #include "bench/scenario/yaml.h"
@@ -34,10 +37,16 @@ struct ExecOptions {
   bool frames = false;
 };
 
-nlohmann::json actionJson(const Domain& d, const physics::ActionReport& r) {
+// The true history's steps of one executed action.
+Event stepsOf(const physics::ActionReport& r) {
   Event steps{r.outcome.success ? Step::ok(r.action) : Step::failed(r.action)};
   if (r.outcome.exogenous.type != ExogenousType::kNone)
     steps.push_back(Step::nature(r.outcome.exogenous));
+  return steps;
+}
+
+nlohmann::json actionJson(const Domain& d, const physics::ActionReport& r) {
+  const Event steps = stepsOf(r);
   return {{"action", toString(d, r.action)},
           {"steps", toStrings(d, steps)},
           {"planned", r.planned},
@@ -46,8 +55,6 @@ nlohmann::json actionJson(const Domain& d, const physics::ActionReport& r) {
           {"planner_seconds", r.planner_seconds},
           {"wall_seconds", r.wall_seconds}};
 }
-
-using Files = std::vector<std::pair<std::string, std::string>>;  // relative path, bytes
 
 // The mismatches of `actor` as exec.json writes them.
 nlohmann::json mismatchesJson(const Domain& d, const physics::Actor& actor) {
@@ -81,22 +88,36 @@ std::string execText(const ScenarioFile& s, const Domain& d, uint64_t seed, cons
 }
 
 // Executes `plan` in `world` through `actor`, each action's report in
-// `actions` and, with `renderer`, every camera's frame after it in `frames`.
+// `actions` and, with `renderer`, every camera's frame after it and its clip
+// of the action in `frames`.
 void executePlan(const ScenarioFile& s, const Domain& d, const Plan& plan, sim::World& world,
                  physics::Actor& actor, sim::Renderer* renderer, nlohmann::json& actions,
                  Files& frames) {
+  std::unique_ptr<physics::ClipRecorder> clips;
+  if (renderer) {
+    clips = std::make_unique<physics::ClipRecorder>(world, s.vision.cameras, s.vision.width,
+                                                    s.vision.height, physics::ClipOptions{});
+    world.watchSteps([&clips](sim::World&) { clips->onStep(); });
+  }
   for (size_t i = 0; i < plan.size(); ++i) {
+    const long at = world.steps();
+    if (clips) clips->start();
     physics::ActionReport r = actor.execute(plan[i]);
     if (world.unstable())
       throw std::runtime_error("physics diverged during " + toString(d, plan[i]));
     actions.push_back(actionJson(d, r));
     if (!renderer) continue;
     const std::string index = padded(static_cast<long long>(i + 1), 2);
+    const Event steps = stepsOf(r);
+    clips->mark(steps[0], at);
+    if (steps.size() > 1) clips->mark(steps[1], at + r.control_steps);
+    actions.back()["clips"] = clipFiles(d, clips->finish(), "clips/" + index, frames);
     for (const auto& camera : s.vision.cameras)
       frames.emplace_back(
           "frames/" + index + "_" + camera + ".png",
           physics::encodePng(renderer->render(world, camera, s.vision.width, s.vision.height)));
   }
+  world.watchSteps({});
 }
 
 int exec(const ExecOptions& o) {
@@ -128,7 +149,8 @@ int exec(const ExecOptions& o) {
                       {"actions", actions}};
   if (o.frames) {
     j["frames"] = nlohmann::json::array();
-    for (const auto& f : frames) j["frames"].push_back(f.first);
+    for (const auto& f : frames)
+      if (f.first.starts_with("frames/")) j["frames"].push_back(f.first);
   }
   if (writes) {
     for (const auto& [path, bytes] : frames) io::writeFileAtomic(out / path, bytes);
@@ -158,7 +180,8 @@ void addExec(CLI::App& app, Runner* selected) {
   cmd->add_flag("--json", opts->json, "print one JSON object");
   cmd->add_option("--out", opts->out,
                   "output folder for exec.json and frames (default: out/<scenario name>)");
-  cmd->add_flag("--frames", opts->frames, "write both cameras' frames after each action");
+  cmd->add_flag("--frames", opts->frames,
+                "write every camera's frame after each action and its clip of the action");
   cmd->callback([selected, opts] { *selected = [opts] { return exec(*opts); }; });
 }
 

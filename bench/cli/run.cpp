@@ -1,9 +1,11 @@
-// `pegaso run SCENARIO [--seed N] [--out DIR] [--world physics|model] [--json]`:
+// `pegaso run SCENARIO [--seed N] [--out DIR] [--world physics|model] [--json]
+// [--no-clips]`:
 // the closed loop on one seed (docs/design.md, "Data flow"). The monitor
 // chooses tasks in its belief, the world acts them out and is looked at,
 // diagnosis explains what was seen; after each task the bench reads the
 // world's truth (and, in physics, both cameras' frames) to score the belief.
-// Writes DIR/frames/, DIR/report.html and, last, DIR/report.json.
+// Writes DIR/frames/, DIR/clips/ (each task filmed, unless --no-clips),
+// DIR/report.html and, last, DIR/report.json.
 //
 // Every stop reason is a result (exit 0), a world's fault during the loop
 // (sim_fault) included: the report records it with the steps done so far.
@@ -18,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "bench/cli/clip_files.h"
 #include "bench/cli/command.h"
 #include "bench/io/output.h"
 #include "bench/loop/closed_loop.h"
@@ -33,7 +36,6 @@ namespace pegaso::cli {
 namespace {
 
 namespace fs = std::filesystem;
-using Files = std::vector<std::pair<std::string, std::string>>;  // relative path, bytes
 
 struct RunOptions {
   std::string scenario;
@@ -41,7 +43,16 @@ struct RunOptions {
   std::string out;
   std::string world = "physics";
   bool json = false;
+  bool clips = true;
 };
+
+// The physics world's clips since the last take, as files and JSON; null
+// when it films none.
+nlohmann::json takeClips(physics::PhysicsWorld* p, const Domain& d, const std::string& stem,
+                         Files& files) {
+  std::optional<physics::TaskClips> c = p ? p->takeClips() : std::nullopt;
+  return c ? clipFiles(d, std::move(*c), stem, files) : nlohmann::json(nullptr);
+}
 
 // The physics world's last observation, as files to write and their paths.
 std::vector<report::CameraFrames> takeFrames(const physics::PhysicsWorld& p, int task,
@@ -98,15 +109,21 @@ int run(const RunOptions& o) {
   rec.seed = seed;
   rec.initial = loop.initial;
   const std::unique_ptr<monitor::World> world = loop.world(seed);
-  const auto* physics = dynamic_cast<const physics::PhysicsWorld*>(world.get());
+  auto* physics = dynamic_cast<physics::PhysicsWorld*>(world.get());
+  if (physics && o.clips) physics->recordClips();
   rec.start = world->truth();
   Files files;
   rec.result = monitor.run(*world, rec.initial, [&](const monitor::TaskRecord& t) {
-    report::TaskTruth after{world->truth(), {}};
+    report::TaskTruth after{world->truth(), {}, nullptr};
     if (physics) after.frames = takeFrames(*physics, t.index, files);
+    after.clips = takeClips(physics, loop.d, "clips/" + padded(t.index + 1, 2), files);
     rec.after.push_back(std::move(after));
   });
   rec.final = world->truth();
+  // What was filmed after the last task: the actions of a task the world
+  // faulted in.
+  if (rec.result.stop == monitor::StopReason::kSimFault)
+    rec.unfinished_clips = takeClips(physics, loop.d, "clips/unfinished", files);
   rec.true_initial = physics ? physics->trueInitial() : rec.initial;
   const nlohmann::json report = report::reportJson(s, loop.d, loop.goal, rec);
   files.emplace_back("report.html", report::reportHtml(report));
@@ -135,6 +152,8 @@ void addRun(CLI::App& app, Runner* selected) {
       ->check(CLI::IsMember({"physics", "model"}))
       ->capture_default_str();
   cmd->add_flag("--json", opts->json, "print report.json's content on one line");
+  cmd->add_flag("!--no-clips", opts->clips,
+                "physics: film no clips of the tasks (clips/, shown in report.html)");
   cmd->callback([selected, opts] { *selected = [opts] { return run(*opts); }; });
 }
 

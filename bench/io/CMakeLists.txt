@@ -1,2 +1,2 @@
-# Small I/O helpers: atomic files, PNG, child processes.
-pegaso_library(io reasoning PkgConfig::SPNG)
+# Small I/O helpers: atomic files, PNG, WebM clips, child processes.
+pegaso_library(io reasoning PkgConfig::SPNG PkgConfig::FFMPEG)

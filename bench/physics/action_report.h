@@ -18,6 +18,9 @@ struct ActionReport {
   // motion, or the arm's way to `lost`): the realisation is then incomplete.
   bool planned = true;
   int physics_steps = 0;
+  // Of those, the steps of the control action's motion, before nature's
+  // action (a fall, a shift, the arm's way to `lost`) is realised.
+  int control_steps = 0;
   double sim_seconds = 0;
   double planner_seconds = 0;
   double wall_seconds = 0;

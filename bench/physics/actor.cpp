@@ -76,6 +76,7 @@ ActionReport Actor::run(const Action& a, const Outcome& o, const State& before) 
           r);
     }
   }
+  r.control_steps = r.physics_steps;
   // Nature's action.
   State after = before;
   if (o.success) progressInPlace(domain_, after, a);

@@ -81,6 +81,8 @@ void PhysicsWorld::execute(const Action& a) {
   const std::string what = actionWords(domain(), a, m.counts.actions);
   const auto t0 = Clock::now();
   ActionReport r;
+  const long at = m.world.steps();
+  const double filmed = m.clips ? m.clips->seconds() : 0;
   try {
     r = m.actor.execute(a);
   } catch (const sim::MujocoError& e) {
@@ -88,12 +90,19 @@ void PhysicsWorld::execute(const Action& a) {
   }
   const double wall = secondsSince(t0);
   // Physics: stepping, realising nature's action and reading the true state;
-  // the planner's own time is planning.
+  // the planner's own time is planning, filming's is rendering.
+  const double filming = m.clips ? m.clips->seconds() - filmed : 0;
   m.seconds.planning += r.planner_seconds;
-  m.seconds.physics += wall - r.planner_seconds;
+  m.seconds.render += filming;
+  m.seconds.physics += wall - r.planner_seconds - filming;
   m.counts.physics_steps += r.physics_steps;
   ++m.counts.actions;
   m.reports.push_back(r);
+  if (m.clips) {
+    m.clips->mark(r.outcome.success ? Step::ok(a) : Step::failed(a), at);
+    if (r.outcome.exogenous.type != ExogenousType::kNone)
+      m.clips->mark(Step::nature(r.outcome.exogenous), at + r.control_steps);
+  }
   if (m.world.unstable()) throw monitor::WorldFault("physics diverged during " + what);
   if (!r.planned) throw monitor::WorldFault("no path for a motion of " + what);
 }
@@ -124,6 +133,27 @@ monitor::Truth PhysicsWorld::truth() const {
   t.seconds = m.seconds;
   return t;
 }
+
+void PhysicsWorld::recordClips(ClipOptions options) {
+  Impl& m = *impl_;
+  m.world.watchSteps({});
+  m.clips = std::make_unique<ClipRecorder>(m.world, m.s.vision.cameras, m.s.vision.width,
+                                           m.s.vision.height, std::move(options));
+  m.clips->start();
+  m.world.watchSteps([&m](sim::World&) { m.clips->onStep(); });
+}
+
+std::optional<TaskClips> PhysicsWorld::takeClips() {
+  Impl& m = *impl_;
+  if (!m.clips) return std::nullopt;
+  const double filmed = m.clips->seconds();
+  TaskClips out = m.clips->finish();
+  m.clips->start();
+  m.seconds.render += m.clips->seconds() - filmed;
+  return out;
+}
+
+double PhysicsWorld::filmingSeconds() const { return impl_->clips ? impl_->clips->seconds() : 0; }
 
 std::vector<CameraImages> PhysicsWorld::lastImages() const {
   const Impl& m = *impl_;

@@ -15,10 +15,12 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "bench/physics/action_report.h"
+#include "bench/physics/clips.h"
 #include "bench/scenario/scenario_file.h"
 #include "controller/monitor/world.h"
 #include "reasoning/percept.h"
@@ -85,6 +87,17 @@ class PhysicsWorld : public monitor::World {
   // The last observation's images, one per camera in the scenario's order
   // (empty before the first observation). Encoding is not timed in any stage.
   std::vector<CameraImages> lastImages() const;
+  // From now on, films every camera of the scenario while actions execute
+  // (bench/physics/clips.h): clips from this call to the next takeClips(),
+  // then from each takeClips() to the next. Filming reads the world and
+  // changes nothing of the run. Throws std::runtime_error when the encoder
+  // cannot start.
+  void recordClips(ClipOptions options = {});
+  // The clips since recordClips() or the last takeClips(), finished, and new
+  // ones begun; nothing when not filming.
+  std::optional<TaskClips> takeClips();
+  // Wall time spent filming so far (s; counted in truth().seconds.render).
+  double filmingSeconds() const;
   // All cameras' annotated frames side by side above the panel of relations
   // vision derived, as PNG (empty before the first observation).
   std::string lastAnnotatedPng() const;

@@ -123,6 +123,7 @@ void taskSection(std::ostream& o, const json& t) {
     << "</code></p>\n";
   report::instances(o, t);
   report::frames(o, t["frames"]);
+  report::clips(o, t["clips"]);
   diagnosisLine(o, t);
   looksTable(o, t);
   o << "<div class=\"compare\">\n";
@@ -148,7 +149,12 @@ void runSection(std::ostream& o, const json& r) {
     o << "<li>" << esc(t["task"]) << ": " << report::steps(t["true_history"]) << "</li>\n";
   if (!r["unfinished_history"].empty())
     o << "<li>unfinished: " << report::steps(r["unfinished_history"]) << "</li>\n";
-  o << "</ol>\n<h3>Final state</h3>\n";
+  o << "</ol>\n";
+  if (!r["unfinished_clips"].is_null()) {
+    o << "<h3>Filmed after the last task</h3>\n";
+    report::clips(o, r["unfinished_clips"]);
+  }
+  o << "<h3>Final state</h3>\n";
   report::states(o, r["final_believed_state"], r["final_true_state"]);
   report::mismatches(o, r["mismatches"]);
   o << "</section>\n";

@@ -120,6 +120,32 @@ void frames(std::ostream& o, const json& frames) {
   o << "</div>\n";
 }
 
+void clips(std::ostream& o, const json& clips) {
+  if (clips.is_null()) return;
+  o << "<div class=\"clips\">\n";
+  for (const auto& [camera, c] : clips["cameras"].items()) {
+    const double duration = c["duration"].get<double>();
+    o << "<figure class=\"clip\"><video controls preload=\"metadata\" muted src=\""
+      << esc(c["path"]) << "\" width=\"" << c["width"].get<int>() << "\" height=\""
+      << c["height"].get<int>() << "\" data-duration=\"" << significant(duration, 6)
+      << "\"></video>\n<div class=\"marks\">";
+    for (const json& m : clips["marks"]) {
+      const double at = m["time"].get<double>();
+      const std::string step = escapeHtml(m["step"].get<std::string>());
+      o << "<span class=\"mark\" style=\"left: " << fixed(100 * at / duration, 2) << "%\" title=\""
+        << fixed(at, 2) << " s: " << step << "\" data-time=\"" << significant(at, 6)
+        << "\"></span>";
+    }
+    o << "</div><figcaption>" << escapeHtml(camera) << ": " << fixed(duration, 2) << " s, "
+      << c["frames"].get<int>() << " frames</figcaption></figure>\n";
+  }
+  o << "</div>\n<ol class=\"clip-steps\">\n";
+  for (const json& m : clips["marks"])
+    o << "<li><span class=\"at\">" << fixed(m["time"].get<double>(), 2)
+      << " s</span> <span class=\"step\">" << esc(m["step"]) << "</span></li>\n";
+  o << "</ol>\n";
+}
+
 void histories(std::ostream& o, const json& left, const json& right, const std::string& left_title,
                const std::string& right_title) {
   const auto l = byAction(left);

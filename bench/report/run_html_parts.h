@@ -24,6 +24,9 @@ void instanceTable(std::ostream& o, const nlohmann::json& chosen, const nlohmann
                    const nlohmann::json& refused);
 // Each camera's raw and annotated frame side by side; nothing when null.
 void frames(std::ostream& o, const nlohmann::json& frames);
+// A task's clips (report.json's "clips"), one video a camera with play
+// controls and the true history's steps marked on a bar under its timeline.
+void clips(std::ostream& o, const nlohmann::json& clips);
 // Two histories side by side, one row per control step with the exogenous
 // steps after it; rows that differ are marked. `right` null: unexplained.
 void histories(std::ostream& o, const nlohmann::json& left, const nlohmann::json& right,

@@ -135,6 +135,7 @@ json taskJson(const Domain& d, const RunRecord& r, size_t i) {
       {"state_correct", scored.state_correct},
       {"mismatches", mismatchesJson(d, now.mismatches, before.mismatches.size())},
       {"frames", framesJson(r.after[i].frames, r.world == "physics")},
+      {"clips", r.after[i].clips},
       {"seconds", secondsJson(seconds)}};
   // Only a task that looked again has its looks: one look is `observed_state`.
   if (monitor::lookedAgain(t)) j["looks"] = looksJson(d, t);
@@ -191,6 +192,7 @@ json reportJson(const ScenarioFile& s, const Domain& d, const golog::Goal& goal,
           {"fault",
            r.result.stop == monitor::StopReason::kSimFault ? json(r.result.fault) : json(nullptr)},
           {"unfinished_history", toStrings(d, mc::stepsFrom(r.final.history, last.size()))},
+          {"unfinished_clips", r.unfinished_clips},
           {"refused", instancesJson(d, r.result.refused)},
           {"min_safety", s.controller.min_safety},
           {"max_tasks", s.controller.max_tasks},

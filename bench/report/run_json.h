@@ -29,6 +29,9 @@ struct CameraFrames {
 struct TaskTruth {
   monitor::Truth truth;              // the world's truth right after the task
   std::vector<CameraFrames> frames;  // empty for the model world
+  // The task's clips as report.json holds them (bench/cli/clip_files.h),
+  // null when none were filmed (the model world, `run --no-clips`).
+  nlohmann::json clips;
 };
 
 struct RunRecord {
@@ -38,8 +41,9 @@ struct RunRecord {
   State true_initial;    // the world's (physics: read once it settled)
   monitor::Truth start;  // the world's truth before the first task
   monitor::RunResult result;
-  std::vector<TaskTruth> after;  // one per task of result.tasks
-  monitor::Truth final;          // the world's truth when the monitor stopped
+  std::vector<TaskTruth> after;     // one per task of result.tasks
+  monitor::Truth final;             // the world's truth when the monitor stopped
+  nlohmann::json unfinished_clips;  // after the last task (a fault's), or null
 };
 
 // The content of report.json.

@@ -4,11 +4,13 @@
 // rendering against a run (README.md, Layout).
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <random>
 #include <vector>
 
 #include "bench/physics/acting.h"
+#include "bench/physics/clip_recorder.h"
 #include "bench/physics/physics_world.h"
 #include "sim/renderer.h"
 #include "sim/world.h"
@@ -39,6 +41,7 @@ struct PhysicsWorld::Impl {
   PhysicsWorldCounts counts;
   monitor::StageSeconds seconds;
   std::optional<LastObservation> last;
+  std::unique_ptr<ClipRecorder> clips;  // while filming
 };
 
 // The simulator under a physics world, for tests that break it (a diverged

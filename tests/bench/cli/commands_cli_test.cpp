@@ -166,6 +166,20 @@ TEST(ExecCommand, FramesAfterEachAction) {
   EXPECT_EQ(j["frames"], nlohmann::json({"frames/01_top.png", "frames/01_side.png",
                                          "frames/02_top.png", "frames/02_side.png"}));
   for (const auto& f : j["frames"]) EXPECT_GT(fs::file_size(out / f.get<std::string>()), 1000u);
+  // Each action filmed, its steps marked.
+  for (size_t i = 0; i < j["actions"].size(); ++i) {
+    const nlohmann::json& a = j["actions"][i];
+    nlohmann::json steps = nlohmann::json::array();
+    for (const auto& m : a["clips"]["marks"]) steps.push_back(m["step"]);
+    EXPECT_EQ(steps, a["steps"]);
+    EXPECT_EQ(a["clips"]["marks"][0]["time"], 0.0);
+    EXPECT_NEAR(a["clips"]["sim_seconds"].get<double>(), a["sim_seconds"].get<double>(), 1e-9);
+    for (const char* camera : {"top", "side"}) {
+      const std::string path = a["clips"]["cameras"][camera]["path"];
+      EXPECT_EQ(path, "clips/0" + std::to_string(i + 1) + "_" + camera + ".webm");
+      EXPECT_GT(fs::file_size(out / path), 1000u);
+    }
+  }
   EXPECT_TRUE(fs::exists(out / "exec.json"));
   fs::remove_all(out.parent_path());
 }

@@ -2,7 +2,8 @@
 // the invariants that tie the monitor's view to the world's truth, the
 // frames it names, the model world, --json, the text summary, the stop
 // reasons a scenario's controller block leads to, bad input and a failed
-// write leaving no report.json, and one seed giving one report.
+// write leaving no report.json, one seed giving one report, and the clips
+// (--no-clips changing nothing else).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -122,7 +123,46 @@ TEST(RunCommand, ThePhysicsLoopReachesTheGoalAndEveryFrameExists) {
       }
   }
   EXPECT_THAT(readAll(out / "report.html"), StartsWith("<!DOCTYPE html>"));
+  // Every task filmed by every camera, its true history marked in order.
+  for (const json& t : j["tasks"]) {
+    SCOPED_TRACE("task " + t["index"].dump());
+    const json& c = t["clips"];
+    ASSERT_EQ(c["cameras"].size(), s.vision.cameras.size());
+    json steps = json::array();
+    for (const json& m : c["marks"]) steps.push_back(m["step"]);
+    EXPECT_EQ(steps, t["true_history"]);
+    for (const std::string& camera : s.vision.cameras) {
+      const json& clip = c["cameras"][camera];
+      EXPECT_EQ(clip["path"], "clips/" + std::string(t["index"] < 9 ? "0" : "") +
+                                  std::to_string(t["index"].get<int>() + 1) + "_" + camera +
+                                  ".webm");
+      EXPECT_EQ(readAll(out / clip["path"].get<std::string>()).substr(0, 4), "\x1a\x45\xdf\xa3");
+      EXPECT_GE(clip["duration"].get<double>(), c["sim_seconds"].get<double>());
+    }
+  }
+  EXPECT_TRUE(j["unfinished_clips"].is_null());
   fs::remove_all(out.parent_path());
+}
+
+TEST(RunCommand, NoClipsFilmsNothingAndChangesNothingElse) {
+  const fs::path dir = testDir("run");
+  const json filmed = runReport(dir / "filmed", "");
+  const json plain = runReport(dir / "plain", "--no-clips");
+  EXPECT_FALSE(fs::exists(dir / "plain" / "clips"));
+  EXPECT_TRUE(fs::exists(dir / "filmed" / "clips"));
+  json without = withoutSeconds(filmed);
+  for (json& t : without["tasks"]) {
+    EXPECT_FALSE(t["clips"].is_null());
+    t["clips"] = nullptr;
+  }
+  for (const json& t : plain["tasks"]) EXPECT_TRUE(t["clips"].is_null());
+  // The same run: every choice, history, belief and frame's path.
+  EXPECT_EQ(without, withoutSeconds(plain));
+  for (const json& t : plain["tasks"])
+    for (const auto& [camera, f] : t["frames"].items())
+      EXPECT_EQ(readAll(dir / "plain" / f["raw"].get<std::string>()),
+                readAll(dir / "filmed" / f["raw"].get<std::string>()));
+  fs::remove_all(dir);
 }
 
 TEST(RunCommand, TheModelWorldHasNoFrames) {
@@ -146,12 +186,14 @@ TEST(RunCommand, OneSeedGivesOneReport) {
     const std::string args = std::string("--world ") + world + " --seed 11";
     const json a = runReport(dir / "a", args), b = runReport(dir / "b", args);
     EXPECT_EQ(withoutSeconds(a), withoutSeconds(b));
-    // The frames too, byte for byte.
+    // The frames and the clips too, byte for byte.
     for (const json& t : a["tasks"]) {
       if (t["frames"].is_null()) continue;
       for (const auto& [camera, f] : t["frames"].items()) {
         EXPECT_EQ(readAll(dir / "a" / f["raw"].get<std::string>()),
                   readAll(dir / "b" / f["raw"].get<std::string>()));
+        const std::string clip = t["clips"]["cameras"][camera]["path"];
+        EXPECT_EQ(readAll(dir / "a" / clip), readAll(dir / "b" / clip));
       }
     }
     fs::remove_all(dir / "a");

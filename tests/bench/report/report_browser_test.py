@@ -6,7 +6,10 @@ opens report.html in headless Chromium and checks, from the DOM Chromium
 rendered, that every task of report.json has its section with its name, EP,
 true and diagnosed history, differences marked where report.json says the
 diagnosis or the belief was wrong, and that every image the page shows is
-a PNG file of the output folder; every frame report.json names is shown.
+a PNG file of the output folder; every frame report.json names is shown;
+every clip is a video of the task's section that Chromium loads and decodes
+at report.json's duration and size (video_probe.js), and a clip whose file
+is gone is found.
 A screenshot must not be blank: many colours, and the flat colours of the
 first frame (the frames were drawn, not only the text).
 
@@ -50,6 +53,65 @@ def check_task(section, t):
           "task %d: state differences marked" % i)
 
 
+def clips_of(report):
+    """(path, duration, width, height) of every clip report.json names."""
+    return sorted((c["path"], c["duration"], c["width"], c["height"])
+                  for t in report["tasks"] if t["clips"]
+                  for c in t["clips"]["cameras"].values())
+
+
+def video_problems(tmp, out, page, report):
+    """What is wrong with the page's videos as Chromium plays them: each must
+    load with its first frame decoded, at report.json's duration and size.
+    The probe (video_probe.js) is added to a copy of the page beside it."""
+    probe = open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "video_probe.js")).read()
+    probed = os.path.join(out, "probe.html")
+    with open(probed, "w") as f:
+        f.write(open(page).read().replace("</body>", "<script>" + probe + "</script></body>"))
+    tree = Tree()
+    tree.feed(chromium(tmp, probed, "--virtual-time-budget=30000", "--dump-dom"))
+    os.remove(probed)
+    pre = [p for p in tree.root.all("pre") if p.attrs.get("id") == "probe"]
+    if not pre or not pre[0].content().strip():
+        return ["the videos never all answered"]
+    answers = json.loads(pre[0].content())
+    problems = []
+    expected = {c[0]: c[1:] for c in clips_of(report)}
+    if sorted(a["src"] for a in answers) != sorted(expected):
+        problems.append("the page's videos are not the clips report.json names")
+    for a in answers:
+        if "error" in a:
+            problems.append("%s does not play (media error %s)" % (a["src"], a["error"]))
+        elif a["src"] in expected:
+            duration, width, height = expected[a["src"]]
+            if abs(a["duration"] - duration) > 0.005 or (a["width"], a["height"]) != (width, height):
+                problems.append("%s: %.3f s %dx%d, report.json says %.3f s %dx%d" % (
+                    a["src"], a["duration"], a["width"], a["height"], duration, width, height))
+    return problems
+
+
+def check_clips(tmp, out, page, report, root):
+    for section, t in zip(root.all("section", "task"), report["tasks"]):
+        i = t["index"]
+        videos = [v.attrs.get("src") for v in section.all("video")]
+        check(sorted(videos) == sorted(c["path"] for c in t["clips"]["cameras"].values()),
+              "task %d: a video a camera" % i)
+        for bar in section.all("div", "marks"):
+            check(len(list(bar.all("span", "mark"))) == len(t["true_history"]),
+                  "task %d: a mark a step of the true history" % i)
+    problems = video_problems(tmp, out, page, report)
+    for p in problems:
+        check(False, p)
+    # The probe sees a broken clip: with one file gone, that clip alone fails.
+    gone = clips_of(report)[0][0]
+    os.rename(os.path.join(out, gone), os.path.join(tmp, "gone.webm"))
+    broken = video_problems(tmp, out, page, report)
+    os.rename(os.path.join(tmp, "gone.webm"), os.path.join(out, gone))
+    check(len(broken) == 1 and gone in broken[0],
+          "a missing clip is the one problem found: %r" % broken)
+    return len(clips_of(report))
+
+
 def main():
     pegaso, source = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
     tmp = tempfile.mkdtemp(prefix="pegaso_report_browser_")
@@ -81,6 +143,8 @@ def main():
              for kind in ("raw", "annotated")]
     check(sorted(shown) == sorted(named), "the page shows every frame report.json names")
 
+    videos = check_clips(tmp, out, page, report, root)
+
     shot = os.path.join(tmp, "shot.png")
     chromium(tmp, page, "--screenshot=" + shot, "--window-size=1280,2000")
     seen = colours(shot)
@@ -100,8 +164,8 @@ def main():
         print("%d check(s) failed; output kept in %s" % (len(failures), tmp))
         return 1
     shutil.rmtree(tmp)
-    print("report.html: %d tasks, %d images, %d screenshot colours: ok"
-          % (len(sections), len(shown), len(seen)))
+    print("report.html: %d tasks, %d images, %d clips played, %d screenshot colours: ok"
+          % (len(sections), len(shown), videos, len(seen)))
     return 0
 
 
