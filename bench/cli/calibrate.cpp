@@ -109,9 +109,7 @@ int runCalibrate(const CalibrateOptions& o) {
   if (o.noise) s.vision.noise = noiseOption(*o.noise);
   checkOneLine(o.out, "--out");
   const std::filesystem::path out(o.out);
-  if (out.filename().empty() || std::filesystem::is_directory(out))
-    throw InputError("--out: expected a file name, got " + pegaso::quoted(o.out));
-  io::checkOutputFolder(out.parent_path().empty() ? "." : out.parent_path(), "--out");
+  io::checkOutputFile(out, "--out");
   const physics::SceneCalibration c = physics::calibrateScene(s, samples, seed);
   // Everything is computed before the file is written, atomically.
   io::writeFileAtomic(out, dumpSensorModelYaml(c.model, fileComment(s, samples, seed)));

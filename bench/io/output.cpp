@@ -10,6 +10,7 @@
 #include <system_error>
 
 #include "reasoning/error.h"
+#include "reasoning/text.h"
 
 namespace pegaso::io {
 
@@ -21,17 +22,23 @@ void writeFileAtomic(const std::filesystem::path& path, const std::string& conte
                              made.message());
   auto tmp = path;
   tmp += ".tmp";
+  std::error_code ec;
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     out << content;
     out.flush();
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    if (!out) {
+      out.close();
+      std::filesystem::remove(tmp, ec);
+      throw std::runtime_error("cannot write " + tmp.string());
+    }
   }
-  std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec)
-    throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " +
-                             ec.message());
+  if (ec) {
+    const std::string why = ec.message();
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " + why);
+  }
 }
 
 void checkOutputFolder(const std::filesystem::path& dir, const std::string& what) {
@@ -51,6 +58,12 @@ void checkOutputFolder(const std::filesystem::path& dir, const std::string& what
   }
   if (::access(existing.c_str(), W_OK | X_OK) != 0)
     throw InputError(what + ": cannot write in " + existing.string());
+}
+
+void checkOutputFile(const std::filesystem::path& file, const std::string& what) {
+  if (file.filename().empty() || std::filesystem::is_directory(file))
+    throw InputError(what + ": expected a file name, got " + quoted(file.string()));
+  checkOutputFolder(file.parent_path(), what);
 }
 
 std::string encodePng(int width, int height, const uint8_t* rgb) {

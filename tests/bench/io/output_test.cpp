@@ -1,13 +1,19 @@
-// PNG output: what encodePng writes decodes to the image's pixels.
+// Output: what encodePng writes decodes to the image's pixels; a file
+// that cannot be written atomically leaves nothing behind; a file option is
+// refused when it names a folder or a place no file can be made.
 #include "bench/io/output.h"
 
 #include <gtest/gtest.h>
 #include <spng.h>
 
 #include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <stdexcept>
 #include <vector>
+
+#include "reasoning/error.h"
 
 namespace pegaso::io {
 namespace {
@@ -50,6 +56,47 @@ TEST(EncodePng, AnEmptyImageIsRefused) {
   const std::vector<uint8_t> rgb(3 * 4 * 4);
   EXPECT_THROW(encodePng(0, 4, rgb.data()), std::runtime_error);
   EXPECT_THROW(encodePng(4, 0, rgb.data()), std::runtime_error);
+}
+
+namespace fs = std::filesystem;
+
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("pegaso_output_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST(WriteFileAtomic, AFailedRenameLeavesNoTemporaryFile) {
+  const fs::path dir = freshDir("rename");
+  fs::create_directories(dir / "taken" / "inside");  // a folder, not empty: no rename onto it
+  EXPECT_THROW(writeFileAtomic(dir / "taken", "content"), std::runtime_error);
+  EXPECT_TRUE(fs::is_directory(dir / "taken" / "inside"));
+  EXPECT_FALSE(fs::exists(dir / "taken.tmp"));
+  writeFileAtomic(dir / "file.txt", "content");
+  std::ifstream in(dir / "file.txt");
+  std::string read;
+  std::getline(in, read);
+  EXPECT_EQ(read, "content");
+  EXPECT_FALSE(fs::exists(dir / "file.txt.tmp"));
+  fs::remove_all(dir);
+}
+
+TEST(CheckOutputFile, AFolderOrAFileOnTheWayIsRefused) {
+  const fs::path dir = freshDir("check");
+  std::ofstream(dir / "plain") << "x";
+  EXPECT_THROW(checkOutputFile(dir, "--junit"), InputError);
+  EXPECT_THROW(checkOutputFile(dir / "sub/", "--junit"), InputError);
+  EXPECT_THROW(checkOutputFile(dir / "plain" / "report.xml", "--junit"), InputError);
+  checkOutputFile(dir / "new" / "report.xml", "--junit");
+  checkOutputFile(dir / "plain", "--junit");  // a file is replaced
+  EXPECT_FALSE(fs::exists(dir / "new"));
+  try {
+    checkOutputFile(dir, "--junit");
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("--junit: expected a file name", 0), 0u) << e.what();
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace
