@@ -14,6 +14,12 @@ namespace pegaso {
 // `text` for a one-line message: in double quotes, quotes and backslashes
 // escaped, line breaks as \n, other control characters as \xNN.
 std::string quoted(const std::string& text);
+// `text` for XML element content and quoted attribute values: &, <, >, "
+// and ' as entities, tab, newline and carriage return as character
+// references (kept through attribute normalisation), and the other C0
+// controls, which XML 1.0 cannot hold, as U+FFFD. Other bytes pass as they
+// are: UTF-8 stays UTF-8.
+std::string escapeXml(const std::string& text);
 
 // `v` with `decimals` digits after the point, rounded to nearest (ties to
 // even on the exact binary value), as "%.*f": fixed(0.125, 2) is "0.12",

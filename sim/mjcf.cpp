@@ -6,6 +6,7 @@
 #include <sstream>
 #include <vector>
 
+#include "reasoning/text.h"
 #include "sim/arm_geometry.h"
 #include "sim/camera_fit.h"
 #include "sim/layout.h"
@@ -37,28 +38,7 @@ std::string nums(std::initializer_list<double> vs) { return nums(vs.begin(), vs.
 std::string rgba(const Rgb& c) { return nums({c.r, c.g, c.b, 1}); }
 
 // Names come from a scenario file: escape what XML attributes cannot hold.
-std::string attr(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+std::string attr(const std::string& s) { return escapeXml(s); }
 
 double colorDistance(const Rgb& a, const Rgb& b) {
   return std::sqrt((a.r - b.r) * (a.r - b.r) + (a.g - b.g) * (a.g - b.g) +

@@ -24,6 +24,14 @@ TEST(Text, QuotedEscapesQuotesBackslashesAndControlCharacters) {
   EXPECT_EQ(quoted("caf\xc3\xa9 ~"), "\"caf\xc3\xa9 ~\"");  // UTF-8 and printable ASCII stay
 }
 
+TEST(Text, EscapeXmlLeavesNothingXmlCannotReadBack) {
+  EXPECT_EQ(escapeXml("p1 caf\xc3\xa9"), "p1 caf\xc3\xa9");
+  EXPECT_EQ(escapeXml("<&>\"'"), "&lt;&amp;&gt;&quot;&apos;");
+  EXPECT_EQ(escapeXml("a\tb\nc\rd"), "a&#9;b&#10;c&#13;d");
+  EXPECT_EQ(escapeXml(std::string("\x01\x1f\0\x7f ", 5)),
+            "\xEF\xBF\xBD\xEF\xBF\xBD\xEF\xBF\xBD\x7f ");
+}
+
 TEST(Text, FixedRoundsTheBinaryValueToNearestEven) {
   EXPECT_EQ(fixed(0.125, 2), "0.12");  // exact tie: to even
   EXPECT_EQ(fixed(0.375, 2), "0.38");
