@@ -20,9 +20,10 @@ packages=(g++ cmake make pkg-config libmujoco-dev libosmesa6-dev libopencv-dev l
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libspng-dev
   gnuplot-nox)
 # report.html's test opens the page in headless Chromium and reads it with python3;
-# bench/slurm's test starts a private Slurm cluster (slurm-wlm, munge).
+# bench/slurm's test starts a private Slurm cluster (slurm-wlm, munge); the JUnit
+# reports' tests validate them with xmllint (libxml2-utils).
 [ "$mode" = test ] && packages+=(libgtest-dev libgmock-dev libbenchmark-dev chromium python3
-  slurm-wlm munge)
+  slurm-wlm munge libxml2-utils)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -8,6 +8,7 @@
 
 #include "bench/cli/command.h"
 #include "bench/io/output.h"
+#include "bench/report/junit.h"
 #include "bench/report/mc_html.h"
 #include "reasoning/error.h"
 #include "reasoning/text.h"
@@ -56,6 +57,20 @@ std::optional<std::string> writeReport(const std::filesystem::path& dir,
   }
 }
 
+// Writes the gates' JUnit report to `file`; returns why it could not, on
+// one line.
+std::optional<std::string> writeJunit(const std::filesystem::path& file,
+                                      const nlohmann::ordered_json& j,
+                                      const std::vector<mc::Gate>& gates) {
+  try {
+    io::writeFileAtomic(file, report::mcJunitXml(j, gates));
+    return {};
+  } catch (const std::exception& e) {
+    return "--junit: " + file.string() + " not written: " + e.what() +
+           "; runs.jsonl and summary.json are complete";
+  }
+}
+
 }  // namespace
 
 void GateOptions::addTo(CLI::App* cmd) {
@@ -65,6 +80,9 @@ void GateOptions::addTo(CLI::App* cmd) {
                   "fail (exit 3) when the history accuracy's lower 95% bound is below this");
   cmd->add_option("--min-goal-rate", goal_rate,
                   "fail (exit 3) when the goal rate's lower 95% bound is below this");
+  cmd->add_option("--junit", junit,
+                  "write a JUnit XML report of the gates (without gates: of the headline "
+                  "figures) to this file");
 }
 
 std::vector<mc::Gate> GateOptions::gates() const {
@@ -86,16 +104,26 @@ std::vector<mc::Gate> GateOptions::gates() const {
   return out;
 }
 
+std::optional<std::filesystem::path> GateOptions::junitFile() const {
+  if (!junit) return {};
+  checkOneLine(*junit, "--junit");
+  io::checkOutputFile(*junit, "--junit");
+  return std::filesystem::path(*junit);
+}
+
 int finishMc(const std::filesystem::path& dir, const mc::Summary& summary, const mc::McParams& p,
-             const mc::Timing& timing, bool json, const std::vector<mc::Gate>& gates) {
+             const mc::Timing& timing, bool json, const std::vector<mc::Gate>& gates,
+             const std::optional<std::filesystem::path>& junit) {
   const nlohmann::ordered_json j = summary.toJson(p, timing);
   io::writeFileAtomic(dir / "summary.json", j.dump(2) + "\n");
   const std::optional<std::string> unplotted = writeReport(dir, j, gates);
+  const std::optional<std::string> unreported = junit ? writeJunit(*junit, j, gates) : std::nullopt;
   std::cout << (json ? j.dump() + "\n" : summaryText(dir, j, !unplotted)) << std::flush;
   const std::vector<std::string> failed = mc::failedGates(summary, gates);
   for (const std::string& line : failed) std::cerr << "pegaso: " << line << "\n";
-  if (unplotted) std::cerr << "pegaso: error: " << *unplotted << "\n";
-  return !failed.empty() ? kGateFailed : unplotted ? kRuntimeFailure : kOk;
+  for (const auto& why : {unplotted, unreported})
+    if (why) std::cerr << "pegaso: error: " << *why << "\n";
+  return !failed.empty() ? kGateFailed : unplotted || unreported ? kRuntimeFailure : kOk;
 }
 
 }  // namespace pegaso::cli

@@ -1,11 +1,13 @@
 // What `pegaso mc`, `pegaso merge` and `pegaso sweep` share (docs/design.md,
 // "Monte Carlo"): the gate options, and finishing an MC's folder: summary.json, then its page
-// report.html, the summary printed, the gates checked (exit 3 when one fails).
+// report.html and the gates' JUnit report (--junit), the summary printed, the gates checked
+// (exit 3 when one fails).
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "bench/mc/summary.h"
@@ -13,21 +15,27 @@
 
 namespace pegaso::cli {
 
-// --min-state-accuracy, --min-history-accuracy, --min-goal-rate.
+// --min-state-accuracy, --min-history-accuracy, --min-goal-rate, --junit.
 struct GateOptions {
   std::optional<double> state_accuracy, history_accuracy, goal_rate;
+  std::optional<std::string> junit;
   void addTo(CLI::App* cmd);
   // The gates given; throws InputError for a threshold that is not finite.
   std::vector<mc::Gate> gates() const;
+  // The --junit file, when given; throws InputError when it cannot be
+  // written (io::checkOutputFile), before anything is run.
+  std::optional<std::filesystem::path> junitFile() const;
 };
 
-// Writes DIR/summary.json, then DIR/report.html (bench/report/mc_html.h);
+// Writes DIR/summary.json, then DIR/report.html (bench/report/mc_html.h)
+// and the JUnit report to `junit` when given (bench/report/junit.h);
 // prints the summary (its JSON on one line with `json`, else a few lines of
 // text and where the page is), one line on stderr per failed gate, and one
-// when the page could not be made (gnuplot missing or failing: no
-// report.html). Returns kGateFailed when a gate failed, else
-// kRuntimeFailure when the page could not be made, else kOk.
+// per file that could not be made (the page: gnuplot missing or failing).
+// Returns kGateFailed when a gate failed, else kRuntimeFailure when the page
+// or the JUnit report could not be made, else kOk.
 int finishMc(const std::filesystem::path& dir, const mc::Summary& summary, const mc::McParams& p,
-             const mc::Timing& timing, bool json, const std::vector<mc::Gate>& gates);
+             const mc::Timing& timing, bool json, const std::vector<mc::Gate>& gates,
+             const std::optional<std::filesystem::path>& junit);
 
 }  // namespace pegaso::cli

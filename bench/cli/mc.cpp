@@ -1,7 +1,7 @@
 // `pegaso mc SCENARIO --runs N [--jobs J] [--seed S] [--out DIR]
-// [--world physics|model] [--shard K/N] [--resume] [--min-...] [--json]`:
-// the closed loop of `pegaso run` on N seeds (docs/design.md, "Monte
-// Carlo"). Run i has world seed runSeed(S, i); J threads, each with its own
+// [--world physics|model] [--shard K/N] [--resume] [--min-...] [--junit FILE]
+// [--json]`: the closed loop of `pegaso run` on N seeds (docs/design.md,
+// "Monte Carlo"). Run i has world seed runSeed(S, i); J threads, each with its own
 // worlds; DIR/runs.jsonl gets one line per run in index order as runs end,
 // DIR/summary.json the statistics at the end. --resume continues a killed MC
 // in its folder; --shard K/N runs the indices i with i % N == K - 1.
@@ -96,6 +96,7 @@ int mc(const McOptions& o) {
                        mc::parseShard(o.shard, "--shard")};
   const int64_t jobs = o.jobs ? countOption(*o.jobs, "--jobs", kMaxJobs) : defaultJobs();
   const std::vector<mc::Gate> gates = o.gates.gates();
+  const std::optional<fs::path> junit = o.gates.junitFile();
   const fs::path out = o.out.empty() ? fs::path("out") / s.name / "mc" : fs::path(o.out);
   io::checkOutputFolder(out, o.out.empty() ? "the output folder" : "--out");
   mc::checkFolder(out, p, o.resume);
@@ -106,9 +107,10 @@ int mc(const McOptions& o) {
   io::writeFileAtomic(out / "mc.json", mc::toJson(p).dump(2) + "\n");
   fs::remove(out / "summary.json");  // written again last: its presence says complete
   fs::remove(out / "report.html");   // and its page after it
+  if (junit) fs::remove(*junit);     // and the gates' report: none stale if the MC stops
   Recorder rec;
   const mc::Timing timing = runRest(out, mc::shardIndices(p.runs, p.shard), p.seed, trials, rec);
-  return finishMc(out, rec.summary, p, timing, o.json, gates);
+  return finishMc(out, rec.summary, p, timing, o.json, gates, junit);
 }
 
 }  // namespace

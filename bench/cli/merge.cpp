@@ -1,4 +1,4 @@
-// `pegaso merge OUT DIR... [--min-...] [--json]`: the shard folders of one
+// `pegaso merge OUT DIR... [--min-...] [--junit FILE] [--json]`: the shard folders of one
 // Monte Carlo (pegaso mc --shard K/N, every K once, each finished) joined
 // into OUT: mc.json (shard 1/1), runs.jsonl in index order, summary.json;
 // the same files as the unsharded MC's, timing aside (docs/design.md,
@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,18 +30,20 @@ struct MergeOptions {
 
 int merge(const MergeOptions& o) {
   const std::vector<mc::Gate> gates = o.gates.gates();
+  const std::optional<fs::path> junit = o.gates.junitFile();
   const fs::path out(o.out);
   io::checkOutputFolder(out, "OUT");
   if (fs::exists(out / "runs.jsonl"))
     throw InputError((out / "runs.jsonl").string() +
                      ": OUT already holds the runs of a Monte Carlo; choose another folder");
+  if (junit) fs::remove(*junit);  // written again last: none stale if the merge stops
   std::vector<fs::path> dirs(o.shards.begin(), o.shards.end());
   const mc::Merged m = mc::mergeShards(dirs);
   std::string lines;
   for (const std::string& line : m.runs.lines) lines += line + "\n";
   io::writeFileAtomic(out / "mc.json", mc::toJson(m.params).dump(2) + "\n");
   io::writeFileAtomic(out / "runs.jsonl", lines);
-  return finishMc(out, m.summary, m.params, m.timing, o.json, gates);
+  return finishMc(out, m.summary, m.params, m.timing, o.json, gates, junit);
 }
 
 }  // namespace
