@@ -6,7 +6,7 @@
 # (--dependency=afterok).
 #
 # Usage: sbatch bench/slurm/mc_merge.sh PEGASO OUT SHARDS [MERGE_OPTION...]
-#   MERGE_OPTION  passed to pegaso merge: the gates --min-state-accuracy X, --min-history-accuracy X, --min-goal-rate X
+#   MERGE_OPTION  passed to pegaso merge: the gates --min-state-accuracy X, --min-history-accuracy X, --min-goal-rate X, --junit FILE
 set -euo pipefail
 
 if (($# < 3)) || ! [[ $3 =~ ^[1-9][0-9]*$ ]]; then

@@ -24,6 +24,7 @@ usage: bench/slurm/submit.sh --runs N --shards K --out DIR [options] SCENARIO [-
   --resume          shards continue the folders of an interrupted submission of the same MC
   --min-state-accuracy X, --min-history-accuracy X, --min-goal-rate X
                     gates of the merge (exit 3 when one fails)
+  --junit FILE      the merge's JUnit report of its gates (pegaso merge --junit)
   --wait            wait for the merge; exit 0 only when it completed
   SBATCH_OPTIONs (after --) go to both sbatch calls: --partition, --time, --account, ...
 EOF
@@ -58,7 +59,7 @@ parse() {
           mc_opts+=("$1" "$2") ;;
         --world) [[ $2 == physics || $2 == model ]] || fail "--world is physics or model, not '$2'" usage
           mc_opts+=("$1" "$2") ;;
-        --min-state-accuracy | --min-history-accuracy | --min-goal-rate) merge_opts+=("$1" "$2") ;;
+        --min-state-accuracy | --min-history-accuracy | --min-goal-rate | --junit) merge_opts+=("$1" "$2") ;;
         *) fail "unknown option $1" usage ;;
       esac
       shift 2

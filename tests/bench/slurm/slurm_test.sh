@@ -239,9 +239,15 @@ timeout 120 "$pegaso" mc "$scenario" --world model --runs "$runs" --seed "$seed"
   --out "$tmp/work/whole" >/dev/null || fail "the unsharded MC failed"
 sharded=$SECONDS
 timeout 180 bash "$src/bench/slurm/submit.sh" --runs "$runs" --shards "$shards" --seed "$seed" \
-  --world model --out "$tmp/work/sharded" --pegaso "$pegaso" --wait "$scenario" ||
+  --world model --out "$tmp/work/sharded" --pegaso "$pegaso" --min-goal-rate 0.5 \
+  --junit "$tmp/work/sharded.xml" --wait "$scenario" ||
   fail "submit.sh failed (exit $?)"
 echo "slurm_test: sharded MC through Slurm in $((SECONDS - sharded)) s"
+# The merge's gate, reported as JUnit XML that the schema accepts.
+xmllint --noout --schema "$src/tests/bench/report/data/junit-10.xsd" "$tmp/work/sharded.xml" ||
+  fail "the merge's JUnit report does not validate"
+grep -q '<testcase name="goal_rate"' "$tmp/work/sharded.xml" && ! grep -q '<failure' "$tmp/work/sharded.xml" ||
+  fail "the merge's JUnit report lacks its passing goal_rate gate"
 check_shards "$tmp/work/sharded"
 compare "$tmp/work/whole" "$tmp/work/sharded"
 check_failed_shard
