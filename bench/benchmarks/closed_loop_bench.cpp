@@ -156,7 +156,8 @@ void BM_ClosedLoopClips(benchmark::State& state) {
     const auto t0 = Clock::now();
     const monitor::RunResult r = loop.run(*world, [&](const monitor::TaskRecord&) {
       if (!filmed) return;
-      for (const physics::CameraClip& c : world->takeClips()->cameras) {
+      const physics::TaskClips clips = *world->takeClips();
+      for (const physics::CameraClip& c : clips.cameras) {
         bytes += c.webm.size();
         frames += c.frames;
       }

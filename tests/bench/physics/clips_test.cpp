@@ -156,5 +156,22 @@ TEST(Clips, EachClipDecodesToTheFramesRenderedAtItsSteps) {
   EXPECT_NEAR(next.sim_seconds, w.reports().back().physics_steps * dt, 1e-9);
 }
 
+// What a run that faulted filmed is still there to take: the faulted
+// action's frames and its steps (run writes them as its unfinished clips).
+TEST(Clips, AFaultedActionIsFilmedToo) {
+  const ScenarioFile s = fallingScenario();
+  PhysicsWorld w(s, 11);
+  w.recordClips();
+  PhysicsWorldInternals::simWorld(w).data()->qvel[0] = std::nan("");
+  EXPECT_THROW(w.execute(parsePlan(w.domain(), "goTo(p3)")[0]), monitor::WorldFault);
+  const TaskClips c = *w.takeClips();
+  ASSERT_EQ(c.marks.size(), 1u);
+  EXPECT_EQ(toString(w.domain(), c.marks[0].step), "<1,goTo(p3)>");
+  for (const CameraClip& clip : c.cameras) {
+    EXPECT_GT(clip.frames, 1);
+    EXPECT_EQ(io::decodeClip(clip.webm).rgb.size(), static_cast<size_t>(clip.frames));
+  }
+}
+
 }  // namespace
 }  // namespace pegaso::physics
