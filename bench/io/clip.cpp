@@ -144,7 +144,8 @@ struct ClipEncoder::Impl : Codec {
   }
 };
 
-ClipEncoder::ClipEncoder(int width, int height, int64_t frame_us) : impl_(std::make_unique<Impl>()) {
+ClipEncoder::ClipEncoder(int width, int height, int64_t frame_us)
+    : impl_(std::make_unique<Impl>()) {
   if (width <= 0 || height <= 0 || width % 2 || height % 2)
     throw clipError("frames must have an even width and height, not " + std::to_string(width) +
                     "x" + std::to_string(height));
@@ -256,8 +257,7 @@ DecodedClip decodeClip(const std::string& webm) {
     throw clipError("not a WebM file", r);
   }
   check(avformat_find_stream_info(d.format, nullptr), "reading the streams");
-  if (d.format->nb_streams != 1 ||
-      d.format->streams[0]->codecpar->codec_type != AVMEDIA_TYPE_VIDEO)
+  if (d.format->nb_streams != 1 || d.format->streams[0]->codecpar->codec_type != AVMEDIA_TYPE_VIDEO)
     throw clipError("expected one video stream");
   const AVStream* s = d.format->streams[0];
   const AVCodec* decoder = avcodec_find_decoder(s->codecpar->codec_id);
@@ -274,8 +274,8 @@ DecodedClip decodeClip(const std::string& webm) {
                      ? 0
                      : static_cast<double>(d.format->duration) / AV_TIME_BASE;
   d.sws = sws_getContext(out.width, out.height, d.codec->pix_fmt, out.width, out.height,
-                         AV_PIX_FMT_RGB24, SWS_BILINEAR | SWS_ACCURATE_RND | SWS_BITEXACT,
-                         nullptr, nullptr, nullptr);
+                         AV_PIX_FMT_RGB24, SWS_BILINEAR | SWS_ACCURATE_RND | SWS_BITEXACT, nullptr,
+                         nullptr, nullptr);
   d.frame = av_frame_alloc();
   d.packet = av_packet_alloc();
   if (!d.sws || !d.frame || !d.packet) throw clipError("out of memory");
