@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -71,19 +72,31 @@ TEST(Clips, FilmingChangesNothingOfTheRun) {
 }
 
 TEST(Clips, EachClipDecodesToTheFramesRenderedAtItsSteps) {
-  const ScenarioFile s = fallingScenario();
-  PhysicsWorld w(s, 11);
-  std::map<std::string, std::vector<std::vector<uint8_t>>> rendered;
-  std::map<std::string, std::vector<double>> times;
+  // The tap runs on the recorder's drawing thread, which goes on with the
+  // next clips' frame 0 after a take: what it keeps is guarded, and
+  // outlives the world.
+  std::mutex tapped;
+  std::map<std::string, std::vector<std::vector<uint8_t>>> drawn;
+  std::map<std::string, std::vector<double>> drawn_at;
   ClipOptions o;
   o.tap = [&](const std::string& camera, const sim::Frame& f, double time) {
-    rendered[camera].push_back(f.rgb);
-    times[camera].push_back(time);
+    const std::lock_guard lock(tapped);
+    drawn[camera].push_back(f.rgb);
+    drawn_at[camera].push_back(time);
   };
+  const ScenarioFile s = fallingScenario();
+  PhysicsWorld w(s, 11);
   w.recordClips(o);
   const Domain& d = w.domain();
   for (const Action& a : parsePlan(d, kPlan)) w.execute(a);
   const TaskClips c = *w.takeClips();
+  std::map<std::string, std::vector<std::vector<uint8_t>>> rendered;
+  std::map<std::string, std::vector<double>> times;
+  {
+    const std::lock_guard lock(tapped);
+    rendered = drawn;
+    times = drawn_at;
+  }
 
   long steps = 0;
   for (const ActionReport& r : w.reports()) steps += r.physics_steps;
@@ -107,8 +120,9 @@ TEST(Clips, EachClipDecodesToTheFramesRenderedAtItsSteps) {
     EXPECT_NEAR(decoded.duration, clip.duration, 1e-3);
     const auto& frames = rendered[clip.camera];
     ASSERT_EQ(decoded.rgb.size(), static_cast<size_t>(clip.frames));
-    // Taking the clips began the next ones: their frame 0 was rendered too.
-    ASSERT_EQ(frames.size(), decoded.rgb.size() + 1);
+    // Taking the clips began the next ones: their frame 0 may be drawn too.
+    ASSERT_GE(frames.size(), decoded.rgb.size());
+    ASSERT_LE(frames.size(), decoded.rgb.size() + 1);
     int moving = 0;
     for (size_t k = 0; k < decoded.rgb.size(); ++k) {
       SCOPED_TRACE("frame " + std::to_string(k));
