@@ -56,7 +56,7 @@ cmake --build "$build" -j "$(nproc)" --target "${targets[@]}"
 if [ "$mode" = run ]; then
   out=out/express_pallet
   "$build/bench/pegaso" run scenarios/express_pallet.yaml --out "$out"
-  echo "pegaso: the run's report: $root/$out/report.html (report.json, frames/ beside it)"
+  echo "pegaso: the run's report: $root/$out/report.html (report.json, frames/ and clips/ beside it)"
 else
   labels=()
   [ -n "${PEGASO_TEST_LABELS:-}" ] && labels=(-L "$PEGASO_TEST_LABELS")
