@@ -37,16 +37,8 @@ struct ExecOptions {
   bool frames = false;
 };
 
-// The true history's steps of one executed action.
-Event stepsOf(const physics::ActionReport& r) {
-  Event steps{r.outcome.success ? Step::ok(r.action) : Step::failed(r.action)};
-  if (r.outcome.exogenous.type != ExogenousType::kNone)
-    steps.push_back(Step::nature(r.outcome.exogenous));
-  return steps;
-}
-
 nlohmann::json actionJson(const Domain& d, const physics::ActionReport& r) {
-  const Event steps = stepsOf(r);
+  const Event steps = r.steps();
   return {{"action", toString(d, r.action)},
           {"steps", toStrings(d, steps)},
           {"planned", r.planned},
@@ -108,9 +100,7 @@ void executePlan(const ScenarioFile& s, const Domain& d, const Plan& plan, sim::
     actions.push_back(actionJson(d, r));
     if (!renderer) continue;
     const std::string index = padded(static_cast<long long>(i + 1), 2);
-    const Event steps = stepsOf(r);
-    clips->mark(steps[0], at);
-    if (steps.size() > 1) clips->mark(steps[1], at + r.control_steps);
+    clips->mark(r, at);
     actions.back()["clips"] = clipFiles(d, clips->finish(), "clips/" + index, frames);
     for (const auto& camera : s.vision.cameras)
       frames.emplace_back(

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "reasoning/action.h"
+#include "reasoning/event.h"
 #include "reasoning/failure_model.h"
 #include "reasoning/state.h"
 
@@ -29,5 +30,13 @@ struct ActionReport {
   // Payloads the watch saw move unexplained (Domain order).
   std::vector<int> moved;
   bool mismatch() const { return !(expected == physical) || !moved.empty(); }
+  // The true history's steps of this action: its control step, then
+  // nature's when one followed (as the injector records them).
+  Event steps() const {
+    Event e{outcome.success ? Step::ok(action) : Step::failed(action)};
+    if (outcome.exogenous.type != ExogenousType::kNone)
+      e.push_back(Step::nature(outcome.exogenous));
+    return e;
+  }
 };
 }  // namespace pegaso::physics

@@ -165,8 +165,12 @@ void ClipRecorder::onStep() {
   if (filming_ && (world_.steps() - start_) % period_ == 0) frame();
 }
 
-void ClipRecorder::mark(const Step& s, long at) {
-  marks_.push_back({static_cast<double>(at - start_) * world_.timestep(), s});
+void ClipRecorder::mark(const ActionReport& r, long at) {
+  const Event steps = r.steps();
+  for (size_t i = 0; i < steps.size(); ++i) {
+    const long began = i == 0 ? at : at + r.control_steps;
+    marks_.push_back({static_cast<double>(began - start_) * world_.timestep(), steps[i]});
+  }
 }
 
 void ClipRecorder::frame() {

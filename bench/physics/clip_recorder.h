@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/physics/action_report.h"
 #include "bench/physics/clips.h"
 #include "reasoning/event.h"
 #include "sim/renderer.h"
@@ -30,13 +31,14 @@ class ClipRecorder {
   // periods of physics steps, from the world's step watcher.
   void start();
   void onStep();
-  // `s` began at the world's step `at` (sim::World::steps()).
-  void mark(const Step& s, long at);
+  // The steps of the action `r` reports, which began at the world's step
+  // `at` (sim::World::steps()): its control step then, nature's after the
+  // control motion's steps.
+  void mark(const ActionReport& r, long at);
   // The clips since start(), finished (every frame drawn and encoded);
   // the next clips begin at start(). Throws std::runtime_error when drawing
   // or encoding failed.
   TaskClips finish();
-  int periodSteps() const { return period_; }
   // Time this thread spent filming so far: capturing the scenes, waiting
   // for the drawing thread, finishing the clips (s).
   double seconds() const { return seconds_; }

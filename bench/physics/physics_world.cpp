@@ -98,11 +98,7 @@ void PhysicsWorld::execute(const Action& a) {
   m.counts.physics_steps += r.physics_steps;
   ++m.counts.actions;
   m.reports.push_back(r);
-  if (m.clips) {
-    m.clips->mark(r.outcome.success ? Step::ok(a) : Step::failed(a), at);
-    if (r.outcome.exogenous.type != ExogenousType::kNone)
-      m.clips->mark(Step::nature(r.outcome.exogenous), at + r.control_steps);
-  }
+  if (m.clips) m.clips->mark(r, at);
   if (m.world.unstable()) throw monitor::WorldFault("physics diverged during " + what);
   if (!r.planned) throw monitor::WorldFault("no path for a motion of " + what);
 }
