@@ -96,7 +96,8 @@ namespace {
 
 // Follows m's reference to its end: ctrl = q + (damping dq + M qdd) / kp,
 // the torque the reference needs (gravity is compensated by the world), with
-// M the joint-space inertia of the arm as the last step left it.
+// M the joint-space inertia of the arm as the last step left it and of the
+// payload it holds.
 void follow(World& w, const ArmMotion& m, const TrackingOptions& o, TrackingResult& r) {
   const mjModel* mm = w.model();
   const ModelIndex& ix = w.index();
@@ -114,6 +115,7 @@ void follow(World& w, const ArmMotion& m, const TrackingOptions& o, TrackingResu
     curvature(m, mid, period, qdd);
     for (int j = 0; j < kArmJoints; ++j) acc[ix.arm_dof[j]] = qdd[j];
     mj_mulM(mm, w.data(), force.data(), acc.data());
+    w.addHeldInertia(acc, force);
     for (int j = 0; j < kArmJoints; ++j)
       ctrl[j] = q[j] + lead[j] * dq[j] + gain[j] * force[ix.arm_dof[j]];
     w.setArmTarget(ctrl);

@@ -40,8 +40,62 @@ void World::advance(int n) {
     for (int j = 0; j < kArmJoints; ++j) d->qfrc_applied[index_.arm_dof[j]] = bias_[j];
     mj_step(m, d);
     for (int j = 0; j < kArmJoints; ++j) bias_[j] = d->qfrc_bias[index_.arm_dof[j]];
+    addHeldLoad();
     ++steps_;
     if (watcher_) watcher_(*this);
+  }
+}
+
+int World::heldJacobians() {
+  const int x = held();
+  if (x == State::kNone) return -1;
+  const mjModel* m = model_.get();
+  const int b = index_.payload_body[x];
+  jacobian_.resize(6 * static_cast<size_t>(m->nv));
+  mj_jac(m, data_.get(), jacobian_.data(), jacobian_.data() + 3 * m->nv, data_->xipos + 3 * b,
+         index_.gripper_body);
+  return b;
+}
+
+void World::addHeldLoad() {
+  // The weight of the held payload at its centre of mass, carried through
+  // the gripper: Jp^T (-m g) on the arm's joints (poses as mj_step computed
+  // them).
+  const int b = heldJacobians();
+  if (b < 0) return;
+  const mjModel* m = model_.get();
+  for (int j = 0; j < kArmJoints; ++j) {
+    const int v = index_.arm_dof[j];
+    for (int k = 0; k < 3; ++k)
+      bias_[j] -= jacobian_[k * m->nv + v] * m->body_mass[b] * m->opt.gravity[k];
+  }
+}
+
+void World::addHeldInertia(const std::vector<mjtNum>& acc, std::vector<mjtNum>& force) {
+  // The held payload moves with the gripper: at its centre of mass it
+  // accelerates by a = Jp acc and turns by alpha = Jr acc, which takes the
+  // force m a and the torque I alpha (I in the world frame) from the arm.
+  const int b = heldJacobians();
+  if (b < 0) return;
+  const mjModel* m = model_.get();
+  const mjtNum* jp = jacobian_.data();
+  const mjtNum* jr = jp + 3 * m->nv;
+  mjtNum a[3] = {0, 0, 0}, alpha[3] = {0, 0, 0};
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < kArmJoints; ++j) {
+      a[k] += jp[k * m->nv + index_.arm_dof[j]] * acc[index_.arm_dof[j]];
+      alpha[k] += jr[k * m->nv + index_.arm_dof[j]] * acc[index_.arm_dof[j]];
+    }
+  // I alpha = R diag(inertia) R^T alpha, R the body's principal axes.
+  const mjtNum* R = data_->ximat + 9 * b;
+  mjtNum local[3], torque[3];
+  mju_mulMatTVec(local, R, alpha, 3, 3);
+  for (int k = 0; k < 3; ++k) local[k] *= m->body_inertia[3 * b + k];
+  mju_mulMatVec(torque, R, local, 3, 3);
+  for (int j = 0; j < kArmJoints; ++j) {
+    const int v = index_.arm_dof[j];
+    for (int k = 0; k < 3; ++k)
+      force[v] += jp[k * m->nv + v] * m->body_mass[b] * a[k] + jr[k * m->nv + v] * torque[k];
   }
 }
 
@@ -87,6 +141,7 @@ void World::teleportArm(const std::array<double, kArmJoints>& q) {
   setArmTarget(q);
   mj_forward(model_.get(), data_.get());
   for (int j = 0; j < kArmJoints; ++j) bias_[j] = data_->qfrc_bias[index_.arm_dof[j]];
+  addHeldLoad();
 }
 
 void World::engageGrasp(int x) {

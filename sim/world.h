@@ -48,7 +48,9 @@ class World {
 
   // n physics steps. Before each, the arm's joints get their gravity and
   // Coriolis forces (qfrc_bias, one step old) as qfrc_applied, as a
-  // position-controlled arm's controller would. Afterwards data() is current
+  // position-controlled arm's controller would, and the weight of the
+  // payload the grasp holds (its mass is known): a heavy payload sags no
+  // lower than a light one. Afterwards data() is current
   // (mj_forward): poses and contacts match qpos. Splitting n into several
   // calls gives the same trajectory, bit for bit.
   void step(int n = 1) {
@@ -76,6 +78,11 @@ class World {
   // position, velocity or acceleration, a non-finite qpos) or ran out of
   // room for contacts.
   bool unstable() const;
+
+  // Adds to `force` (nv entries) what the held payload, if any, takes from
+  // the arm's joints to follow the joint accelerations `acc` (nv entries,
+  // the arm's read): for a feedforward that knows the payload's inertia.
+  void addHeldInertia(const std::vector<mjtNum>& acc, std::vector<mjtNum>& force);
 
   // Arm joint positions and their commanded targets (j1..j7).
   std::array<double, kArmJoints> armQpos() const;
@@ -112,8 +119,16 @@ class World {
   ModelPtr model_;
   DataPtr data_;
   ModelIndex index_;
+  // The held payload's body, jacobian_ then holding the gripper's
+  // translational Jacobian at the payload's centre of mass (3 x nv) and its
+  // rotational one (3 x nv); -1 when nothing is held.
+  int heldJacobians();
+  // Adds the held payload's weight, as the arm's joints feel it, to bias_.
+  void addHeldLoad();
+
   std::array<double, kArmJoints> bias_{};  // the gravity compensation applied next
   std::vector<mjtNum> scratch_;            // for step()
+  std::vector<mjtNum> jacobian_;           // for heldJacobians()
   std::function<void(World&)> watcher_;
   long steps_ = 0;
 };

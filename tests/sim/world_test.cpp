@@ -148,5 +148,35 @@ TEST(World, EngagedGraspCarriesThePayloadWithoutAJump) {
   EXPECT_LT(w.payloadExtent(0).centre[2], before[2] + 0.002);  // fell back down
 }
 
+// The tool tip's height below where the arm is told to hold it, carrying a
+// payload of `mass` lifted 10 cm off its landmark.
+double sagCarrying(double mass) {
+  ScenarioFile s = testing::singleScenario();
+  s.payloads[0].mass = mass;
+  World w(s, {}, {}, 1);
+  w.settle();
+  Vec3 top = w.preGraspPosition(0);
+  top[2] -= kApproachClearance;
+  auto q = testing::toolDownIk(w.model(), {top[0], top[1], top[2]}, kHomePose);
+  auto lifted = testing::toolDownIk(w.model(), {top[0], top[1], top[2] + 0.10}, *q);
+  if (!q || !lifted) return INFINITY;
+  w.teleportArm(*q);
+  w.step(50);
+  w.engageGrasp(0);
+  w.setArmTarget(*lifted);
+  w.step(1000);
+  return top[2] + 0.10 - w.eePosition()[2];
+}
+
+TEST(World, AHeavyPayloadSagsNoLowerThanALightOne) {
+  // The compensation carries the held payload's weight: without it, 2 kg
+  // pulls the tip down by millimetres through the joints' finite stiffness,
+  // and a payload set down meant to drop 3 mm is pressed onto its support.
+  const double light = sagCarrying(0.05), heavy = sagCarrying(2.0);
+  EXPECT_LT(std::abs(light), 0.0005);
+  EXPECT_LT(std::abs(heavy), 0.0005);
+  EXPECT_LT(std::abs(heavy - light), 0.0003);
+}
+
 }  // namespace
 }  // namespace pegaso::sim

@@ -163,5 +163,27 @@ TEST(GeneratedScenarios, PhysicsWithFailuresStopsAtTheGoalOrTheTaskBound) {
   });
 }
 
+// Runs where a heavy payload was set on a light tower, once seen to move
+// payloads no step named: a 0.81 kg sphere on a 0.08 kg cylinder
+// (gen_98010_3), a 0.93 kg ellipsoid on a 0.14 kg box atop a 0.09 kg cylinder
+// (gen_98006_1), a 0.82 kg cylinder on a box atop two cylinders (gen_98008_1).
+// The arm sagged under the payload's weight and pressed it onto the tower
+// before letting go.
+TEST(GeneratedScenarios, PhysicsHeavyPayloadsSetOnLightTowersMoveNothingElse) {
+  const std::vector<Shape> all{Shape::kBox, Shape::kCylinder, Shape::kSphere, Shape::kEllipsoid};
+  std::vector<Generated> scenarios;
+  for (const auto& [spec, which] : std::vector<std::pair<GenerateSpec, size_t>>{
+           {{5, 3, all, 3, 98010}, 2}, {{7, 6, all, 3, 98006}, 0}, {{8, 4, all, 3, 98008}, 0}}) {
+    std::vector<GeneratedScenario> g = generateScenarios(spec, kFolder);
+    ASSERT_LT(which, g.size());
+    scenarios.push_back({g[which].name + " (" + argumentsOf(spec) + ")", g[which].scenario});
+  }
+  expectEveryRun(scenarios, "physics", [](const Outcome& o) -> std::string {
+    if (o.stop != monitor::StopReason::kGoal && o.stop != monitor::StopReason::kMaxTasks)
+      return stopLine(o);
+    return o.mismatches ? std::to_string(o.mismatches) + " mismatches" : "";
+  });
+}
+
 }  // namespace
 }  // namespace pegaso::physics
