@@ -4,6 +4,8 @@
 #include <cstring>
 #include <mutex>
 
+#include "sim/box_box.h"
+
 namespace pegaso::sim {
 namespace {
 
@@ -28,6 +30,7 @@ void installMujocoHooks() {
     mju_user_error = throwError;
     mju_user_warning = printWarning;
   });
+  installBoxBoxGuard();
 }
 
 ModelPtr loadModel(const std::map<std::string, std::string>& files, const std::string& main) {
