@@ -200,7 +200,7 @@ class Parser {
     color(*find(e, "color"), p);
     if (auto* m = find(e, "mass"))
       p.mass = within(*m, m->positive(), 0.0, sim::kMaxPayloadMass, " kg",
-                      "the heaviest the arm carries to every landmark");
+                      "the heaviest the arm carries to every landmark and sets on any tower");
     return p;
   }
 

@@ -83,6 +83,39 @@ TEST(ArmLimits, APayloadAtTheMassLimitIsCarriedToEveryLandmark) {
   EXPECT_EQ(act(s, plan), "");
 }
 
+// A payload of `shape` at the mass limit, on l2, put on a tower of three 50 g
+// payloads of `support` on l1 at `at`, then on the bare l3.
+std::string heavyOnLightTower(Shape shape, Shape support, std::array<double, 2> at) {
+  auto sized = [](Shape k) {
+    return k == Shape::kSphere      ? std::array{0.024, 0.0, 0.0}
+           : k == Shape::kCylinder  ? std::array{0.025, 0.022, 0.0}
+           : k == Shape::kEllipsoid ? std::array{0.028, 0.024, 0.022}
+                                    : std::array{0.025, 0.025, 0.022};
+  };
+  std::vector<PayloadSpec> payloads;
+  for (const char* p : {"p1", "p2", "p3"})
+    payloads.push_back(payload(p, support, sized(support), 0.05));
+  payloads.push_back(payload("p4", shape, sized(shape), sim::kMaxPayloadMass));
+  const ScenarioFile s =
+      scene({{"l1", at[0], at[1]}, {"l2", 0.60, -0.15}, {"l3", 0.65, 0.10}}, payloads,
+            {{"l1", {"p1", "p2", "p3"}}, {"l2", {"p4"}}}, {{0.5, 0.0}, {0.7, 0.6}});
+  return act(s, carry("p4", "p3") + carry("p4", "l3"));
+}
+
+TEST(ArmLimits, APayloadAtTheMassLimitIsSetOnTowersOfLightPayloads) {
+  // Measured: at 2 kg, a box or a cylinder put on three 50 g cylinders at
+  // 0.80 m straight out crushes them (the impact of the 2-3 mm drop at
+  // release); at 1.5 kg every shape stands on them everywhere here.
+  const std::array<double, 2> spots[] = {{0.80, 0.0},   {0.30, 0.0},  {0.60, 0.28},
+                                         {0.45, -0.28}, {0.20, 0.25}, {0.75, -0.25}};
+  for (Shape shape : {Shape::kBox, Shape::kCylinder, Shape::kSphere, Shape::kEllipsoid})
+    for (Shape support : {Shape::kBox, Shape::kCylinder})
+      for (const auto& at : spots)
+        EXPECT_EQ(heavyOnLightTower(shape, support, at), "")
+            << shapeName(shape) << " on " << shapeName(support) << "s at (" << at[0] << ", "
+            << at[1] << ")";
+}
+
 // Two of one shape and size: one carried to l3, the other onto it (flat tops
 // only), then to l1.
 std::string sizePlan(Shape shape, double h) {

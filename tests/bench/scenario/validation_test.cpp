@@ -75,7 +75,7 @@ const Rule kRules[] = {
       "nothing may rest on a sphere or an ellipsoid"}},
     {"round_support_goal", 17, {"goal tower on l1 puts p2 on p1, an ellipsoid"}},
     // What the arm can do (sim/arm_geometry.h).
-    {"mass_over_limit", 9, {"mass: 3 kg is outside [0, 2] kg", "the arm carries"}},
+    {"mass_over_limit", 9, {"mass: 3 kg is outside [0, 1.5] kg", "sets on any tower"}},
     {"half_size_out_of_range", 9, {"half-size 0.01 m", "for a cylinder: [0.02, 0.1] m"}},
     {"landmarks_too_close",
      7,
@@ -165,7 +165,7 @@ const Rule kRules[] = {
      {"vision.sensor_model", "sensor model file \"sensor/no_such_model.yaml\" not found",
       "tests/bench/scenario/data/sensor/no_such_model.yaml"}},
     {"payload_size_too_large", 15, {"world.payloads[3].size[0]", "10 m", "outside [0, 0.1] m"}},
-    {"mass_too_large", 13, {"world.payloads[1].mass", "1000 kg", "outside [0, 2] kg"}},
+    {"mass_too_large", 13, {"world.payloads[1].mass", "1000 kg", "outside [0, 1.5] kg"}},
     {"pallet_too_large", 5, {"world.pallet.size[0]", "100 m", "outside [0, 2] m"}},
     // A scenario's name names its output folder: never a path.
     {"name_escapes", 2, {"\"../../escaped\" is not a scenario name", "out/<name>"}},
