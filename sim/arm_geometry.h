@@ -41,10 +41,10 @@ constexpr double kArmReachHeight = 0.40;
 // physics by tests/bench/physics/arm_limits_test.cpp (every success
 // probability 1); the loader refuses scenarios past them.
 // The heaviest payload (kg): set on a tower of three 50 g payloads (boxes or
-// cylinders) at six landmarks spanning the reach, every shape stands at 1.5
-// kg; at 2 kg a box or a cylinder crushes a tower of 50 g cylinders at 0.80 m. Alone,
-// 5 cm boxes of 3.4 kg are carried to every landmark of a scenario spanning
-// the reach, 3.6 kg land off a far slot.
+// cylinders) at six landmarks spanning the reach, every shape stands at
+// 1.5 kg; at 2 kg a box or a cylinder crushes a tower of 50 g cylinders at
+// 0.80 m. Alone, 5 cm boxes of 3.4 kg are carried to every landmark of a
+// scenario spanning the reach, 3.6 kg land off a far slot.
 constexpr double kMaxPayloadMass = 1.5;
 // Half-sizes (m) grasp, stacking and placement work with, per shape
 // (Shape order: box, cylinder, sphere, ellipsoid). Measured failures: a box

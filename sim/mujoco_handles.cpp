@@ -29,8 +29,8 @@ void installMujocoHooks() {
   std::call_once(once, [] {
     mju_user_error = throwError;
     mju_user_warning = printWarning;
+    installBoxBoxGuard();
   });
-  installBoxBoxGuard();
 }
 
 ModelPtr loadModel(const std::map<std::string, std::string>& files, const std::string& main) {

@@ -20,8 +20,8 @@ class MujocoError : public std::runtime_error {
 
 // Makes MuJoCo's errors throw MujocoError and prints its warnings to stderr
 // as one line, instead of its default of waiting for Enter and exiting, and
-// guards its box-box collider (sim/box_box.h). Idempotent and thread-safe; every entry point of
-// sim/ calls it before touching MuJoCo.
+// guards its box-box collider (sim/box_box.h). Idempotent and thread-safe;
+// every entry point of sim/ calls it before touching MuJoCo.
 void installMujocoHooks();
 
 struct ModelDeleter {

@@ -113,12 +113,6 @@ class World {
   Towers trueTowers() const { return trueState().toTowers(domain_); }
 
  private:
-  Domain domain_;
-  uint64_t seed_;
-  std::string mjcf_;
-  ModelPtr model_;
-  DataPtr data_;
-  ModelIndex index_;
   // The held payload's body, jacobian_ then holding the gripper's
   // translational Jacobian at the payload's centre of mass (3 x nv) and its
   // rotational one (3 x nv); -1 when nothing is held.
@@ -126,6 +120,12 @@ class World {
   // Adds the held payload's weight, as the arm's joints feel it, to bias_.
   void addHeldLoad();
 
+  Domain domain_;
+  uint64_t seed_;
+  std::string mjcf_;
+  ModelPtr model_;
+  DataPtr data_;
+  ModelIndex index_;
   std::array<double, kArmJoints> bias_{};  // the gravity compensation applied next
   std::vector<mjtNum> scratch_;            // for step()
   std::vector<mjtNum> jacobian_;           // for heldJacobians()

@@ -158,8 +158,9 @@ double sagCarrying(double mass) {
   Vec3 top = w.preGraspPosition(0);
   top[2] -= kApproachClearance;
   auto q = testing::toolDownIk(w.model(), {top[0], top[1], top[2]}, kHomePose);
+  if (!q) return INFINITY;
   auto lifted = testing::toolDownIk(w.model(), {top[0], top[1], top[2] + 0.10}, *q);
-  if (!q || !lifted) return INFINITY;
+  if (!lifted) return INFINITY;
   w.teleportArm(*q);
   w.step(50);
   w.engageGrasp(0);
