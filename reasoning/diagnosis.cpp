@@ -74,9 +74,9 @@ void finalLikelihoods(const LikelihoodTable* likelihood, const StateLayer& last,
 
 Diagnosis diagnose(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
                    const Percepts& percepts, const SensorModel& sensor, Preference preference,
-                   int k_alternatives) {
+                   int k_alternatives, bool posterior) {
   return diagnoseLumping(d, m, b, plan, percepts, preference, k_alternatives, kLumpFromStates,
-                         sensor);
+                         sensor, true, posterior);
 }
 
 Diagnosis diagnose(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
@@ -99,6 +99,7 @@ struct Query {
   Preference preference;
   int k;  // the alternatives asked for, in [0, kMaxAlternatives]
   int lump_from;
+  bool posterior;  // whether to give the posterior over the states after the plan
 };
 
 // Whether the alternatives need a table of their own: under `paper`, the
@@ -165,6 +166,31 @@ void explain(const Query& q, const DiagnosisTables& tables, Diagnosis* out, doub
   }
 }
 
+// The weighted states after the plan (mass times likelihood) from the
+// tables of a pass over f. A lumped node stands for its class, so when one
+// of them merged relabeled histories the states come from a pass of their
+// own that lumps nothing.
+std::vector<std::pair<State, double>> finalStates(const Query& q, const PerceptMatcher& matcher,
+                                                  const DeadPayloads& dead, const Forward& f,
+                                                  const std::vector<double>& likelihood) {
+  std::vector<std::pair<State, double>> out;
+  State s = f.last.shape();
+  for (int i = 0; i < f.last.size(); ++i) {
+    const double w = f.mass[i] * likelihood[i];
+    if (!(w > 0)) continue;
+    if (f.mixed[i]) {
+      Scratch<DiagnosisTables> whole;
+      viterbi::forwardPass(q.d, q.m, q.b, q.plan, matcher, dead, INT32_MAX, nullptr,
+                           whole->forward);
+      finalLikelihoods(q.soft, whole->forward.last, &whole->likelihood);
+      return finalStates(q, matcher, dead, whole->forward, whole->likelihood);
+    }
+    f.last.load(i, &s);
+    out.emplace_back(s, w);
+  }
+  return out;
+}
+
 // One pass of diagnoseLumping, dropping states by `bound` if set; *weakest:
 // the weight of the (k+1)-th best leaf kept (0 if fewer).
 Diagnosis diagnoseSplit(const Query& q, SoftBound* bound, double* weakest) {
@@ -188,6 +214,10 @@ Diagnosis diagnoseSplit(const Query& q, SoftBound* bound, double* weakest) {
   viterbi::usefulStates(f, likelihood, tables->slot_of, &tables->useful);
   runTracks(q, *tables);
   explain(q, *tables, &out, weakest);
+  if (!q.posterior) return out;
+  PrunedBelief posterior = pruneBelief(finalStates(q, matcher, dead, f, likelihood), &out.state);
+  out.posterior = std::move(posterior.belief);
+  out.posterior_dropped = posterior.dropped;
   return out;
 }
 
@@ -195,7 +225,8 @@ Diagnosis diagnoseSplit(const Query& q, SoftBound* bound, double* weakest) {
 
 Diagnosis diagnoseLumping(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
                           const Percepts& percepts, Preference preference, int k_alternatives,
-                          int lump_from, const SensorModel& sensor, bool drop_states) {
+                          int lump_from, const SensorModel& sensor, bool drop_states,
+                          bool posterior) {
   const SplitPercepts split = splitPercepts(sensor, percepts);
   std::optional<LikelihoodTable> table;
   if (!split.soft.empty()) table.emplace(d, sensor, split.soft);
@@ -208,13 +239,15 @@ Diagnosis diagnoseLumping(const Domain& d, const FailureModel& m, const Belief& 
                 table ? &*table : nullptr,
                 preference,
                 std::clamp(k_alternatives, 0, kMaxAlternatives),
-                lump_from};
+                lump_from,
+                posterior};
   double weakest = 0;
   // Dropping states needs the preference to rank by weight alone.
   if (drop_states && q.soft && preference == Preference::kMap && !b.worlds.empty()) {
     SoftBound bound(d, plan, *q.soft);
     Diagnosis g = diagnoseSplit(q, &bound, &weakest);
     g.dropped = bound.dropped();
+    if (g.consistent && posterior) g.posterior_dropped += g.dropped / g.evidence;
     if (bound.certifies(weakest, g.evidence)) return g;
   }
   return diagnoseSplit(q, nullptr, &weakest);

@@ -44,6 +44,12 @@ struct Diagnosis {
   // When unexplained: the state the percepts describe, if they fix one
   // (the belief is reset to it).
   std::optional<State> perceived;
+  // When consistent and asked for: the posterior over the states after the
+  // plan, pruned (pruneBelief, the explained state first when it ties with
+  // the most probable), and the share of P(percepts) it leaves out: what
+  // the pruning dropped plus `dropped` over the evidence.
+  Belief posterior;
+  double posterior_dropped = 0;
 };
 
 // At most this many alternatives are kept (each costs a Viterbi entry per state).
@@ -61,10 +67,13 @@ Diagnosis diagnose(const Domain& d, const FailureModel& m, const Belief& b, cons
 // and the evidence weigh each leaf by that likelihood, and an observation is
 // unexplained when no leaf has a positive one. The likelihood enters once
 // per final state. With SensorModel::exact() this is the 0/1 diagnosis,
-// bit for bit.
+// bit for bit. With `posterior`, the result has the posterior over the
+// states after the plan (a pass of its own when a lumped state of the last
+// depth merged relabeled histories).
 Diagnosis diagnose(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
                    const Percepts& percepts, const SensorModel& sensor,
-                   Preference preference = Preference::kMap, int k_alternatives = 0);
+                   Preference preference = Preference::kMap, int k_alternatives = 0,
+                   bool posterior = false);
 
 // diagnose lumps (lumping.h) from the first layer of this many states or more (smaller
 // ones gain too little to pay for the walks).
@@ -72,11 +81,12 @@ constexpr int kLumpFromStates = 1024;
 
 // diagnose, lumping from the first layer of at least lump_from states (0:
 // from the initial worlds on), dropping negligible states under soft
-// percepts unless drop_states is false: for the tests, which need the
-// lumped passes on trees small enough to enumerate, and the full pass.
+// percepts unless drop_states is false, with the posterior if asked: for
+// the tests, which need the lumped passes on trees small enough to
+// enumerate, and the full pass.
 Diagnosis diagnoseLumping(const Domain& d, const FailureModel& m, const Belief& b, const Plan& plan,
                           const Percepts& percepts, Preference preference, int k_alternatives,
                           int lump_from, const SensorModel& sensor = SensorModel::exact(),
-                          bool drop_states = true);
+                          bool drop_states = true, bool posterior = false);
 
 }  // namespace pegaso

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "reasoning/action.h"
+#include "reasoning/belief.h"
 #include "reasoning/percept.h"
 #include "reasoning/state.h"
 
@@ -56,17 +57,23 @@ class Memo {
   int64_t misses_ = 0;
 };
 
-// A known state and a plan from it, with the percepts seen after it (empty
-// where none are).
-struct PlanKey {
-  State from;
+// A start (a known state, or a belief) and a plan from it, with the percepts
+// seen after it (empty where none are).
+template <class From>
+struct StartPlanKey {
+  From from;
   Plan plan;
   Percepts percepts;
-  bool operator==(const PlanKey&) const = default;
+  bool operator==(const StartPlanKey&) const = default;
 };
+using PlanKey = StartPlanKey<State>;
+using BeliefPlanKey = StartPlanKey<Belief>;
 
 struct PlanKeyHash {
   size_t operator()(const PlanKey& k) const;
+};
+struct BeliefPlanKeyHash {
+  size_t operator()(const BeliefPlanKey& k) const;
 };
 
 }  // namespace pegaso

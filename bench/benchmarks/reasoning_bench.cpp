@@ -1,8 +1,8 @@
 // Expected probability and diagnosis against the plan length n = 4, 8, 16,
 // 32 on the 8-payload, 6-landmark scenario (scenarios/large.yaml), the
 // forward DP over distinct states against plain leaf enumeration (the test
-// oracle) where the latter finishes. Counters: leaves of the event tree and
-// distinct final states.
+// oracle) where the latter finishes, and diagnosis from a belief of up to 16
+// states. Counters: leaves of the event tree and distinct final states.
 #include <benchmark/benchmark.h>
 
 #include "bench/scenario/yaml.h"
@@ -139,6 +139,53 @@ void BM_DiagnoseLikelihood(benchmark::State& st) {
   st.SetComplexityN(st.range(0));
 }
 
+// A belief of k states (1..16) around the initial one, as a carried
+// posterior holds them: the initial state, or one of its top payloads
+// fallen or shifted, with the end effector home or lost; masses halving
+// from the initial state on.
+Belief aroundInitial(const Large& w, int k) {
+  auto id = [&](const char* name) { return w.d.find(name).value(); };
+  const Exogenous changes[] = {Exogenous::none(),
+                               Exogenous::fall(id("p3")),
+                               Exogenous::fall(id("p6")),
+                               Exogenous::fall(id("p8")),
+                               Exogenous::shift(id("p3"), id("l4")),
+                               Exogenous::shift(id("p3"), id("l5")),
+                               Exogenous::shift(id("p3"), id("l6")),
+                               Exogenous::shift(id("p6"), id("l4"))};
+  std::vector<std::pair<State, double>> worlds;
+  double mass = 1;
+  for (bool lost : {false, true})
+    for (const Exogenous& e : changes) {
+      State s = w.s0;
+      if (e.type != ExogenousType::kNone) applyExogenous(w.d, s, e);
+      if (lost) applyExogenous(w.d, s, Exogenous::slip());
+      worlds.emplace_back(s, mass);
+      mass /= 2;
+    }
+  worlds.resize(k);
+  return Belief::weighted(std::move(worlds));
+}
+
+// Diagnosis from a belief of range(1) states, every percept known, exact
+// (range(2) 0) or weighed by noisySensor(), three alternatives and the
+// posterior: what the monitor runs after a task with a carried belief.
+void BM_DiagnoseBelief(benchmark::State& st) {
+  const Large& w = large();
+  Plan plan = w.plan(static_cast<int>(st.range(0)));
+  const Belief b = aroundInitial(w, static_cast<int>(st.range(1)));
+  Percepts ps = observed(w, plan, false);
+  const SensorModel sensor = st.range(2) ? noisySensor() : SensorModel::exact();
+  Diagnosis g;
+  for (auto _ : st) {
+    g = diagnose(w.d, w.m, b, plan, ps, sensor, Preference::kMap, 3, true);
+    benchmark::DoNotOptimize(g);
+  }
+  st.counters["consistent"] = g.consistent;
+  st.counters["posterior_states"] = static_cast<double>(g.posterior.worlds.size());
+  st.counters["state_posterior"] = g.state_posterior;
+}
+
 // Leaf enumeration, where the tree is small enough to list.
 constexpr double kMaxLeaves = 2e6;
 
@@ -197,6 +244,9 @@ BENCHMARK(BM_DiagnoseLikelihood)
     ->RangeMultiplier(2)
     ->Range(4, 32)
     ->Complexity()
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DiagnoseBelief)
+    ->ArgsProduct({{8, 32}, {1, 4, 16}, {0, 1}})
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_EvaluatePlanLeaves)->RangeMultiplier(2)->Range(4, 32)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DiagnoseLeaves)->RangeMultiplier(2)->Range(4, 32)->Unit(benchmark::kMicrosecond);

@@ -92,6 +92,7 @@ std::string toJsonLine(const RunRecord& r) {
   for (const TaskResult& t : r.tasks) {
     j["tasks"].push_back(write(t, kTaskKeys));
     if (t.looks) j["tasks"].back()["looks"] = *t.looks;
+    if (t.belief) j["tasks"].back()["belief"] = *t.belief;
   }
   Json injected;
   for (int k = 0; k < kKinds; ++k)
@@ -108,6 +109,7 @@ RunRecord fromJson(const nlohmann::json& j) {
   for (const auto& t : j.at("tasks")) {
     r.tasks.push_back(read<TaskResult>(t, kTaskKeys));
     if (t.contains("looks")) r.tasks.back().looks = field<int>(t, "looks");
+    if (t.contains("belief")) r.tasks.back().belief = t.at("belief");
   }
   for (int k = 0; k < kKinds; ++k)
     r.injected[k] = read<Tally>(j.at("injected").at(kindName(static_cast<Kind>(k))), kTallyKeys);

@@ -32,6 +32,9 @@ struct TaskResult {
   // The looks of a task that looked again (docs/design.md, "The second
   // look"); none, and no key in its line, when it looked once at each point.
   std::optional<int> looks;
+  // The belief after the task (beliefJson) when it holds several states;
+  // none, and no key in its line, when it is one known state.
+  std::optional<nlohmann::json> belief;
 };
 
 // Kinds of injected events: a failed control action by type, then nature's.

@@ -4,6 +4,8 @@
 // report of pegaso run score a task with it alike.
 #pragma once
 
+#include <nlohmann/json.hpp>
+
 #include "controller/monitor/monitor.h"
 #include "controller/monitor/world.h"
 #include "reasoning/event.h"
@@ -19,5 +21,13 @@ struct TaskScore {
 // Task `t`, between the world's truths `before` and `now` (after it).
 TaskScore scoreTask(const monitor::TaskRecord& t, const monitor::Truth& before,
                     const monitor::Truth& now);
+
+// The states of a belief that report.json and runs.jsonl show, most probable first.
+constexpr int kBeliefShown = 3;
+
+// The belief after t as report.json and runs.jsonl show it
+// (docs/scenario-format.md): {"dropped", "states" (how many), "top" (the
+// kBeliefShown most probable, each "p" and "state")}.
+nlohmann::json beliefJson(const Domain& d, const monitor::TaskRecord& t);
 
 }  // namespace pegaso::mc

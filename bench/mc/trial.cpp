@@ -53,6 +53,7 @@ TaskResult Trial::score(const monitor::TaskRecord& t, const Truth& before, const
       *optimal_.get(PlanKey{t.believed_before, t.chosen.trace, {}}, [&] { return optimal(t); });
   r.mismatches = static_cast<int>(now.mismatches.size() - before.mismatches.size());
   if (monitor::lookedAgain(t)) r.looks = static_cast<int>(t.looks.size());
+  if (t.belief_after.worlds.size() > 1) r.belief = beliefJson(loop_.d, t);
   return r;
 }
 

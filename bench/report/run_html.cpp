@@ -62,6 +62,19 @@ void timeline(std::ostream& o, const json& r) {
     << esc(r["stop_detail"]) << "</p>\n</nav>\n";
 }
 
+// A belief of several states (docs/theory.md, "The closed loop"): its most
+// probable states with their masses.
+void beliefList(std::ostream& o, const json& b) {
+  if (b["states"].get<int>() < 2) return;
+  o << "<p class=\"belief\">belief of " << b["states"].get<int>() << " states (pruned mass "
+    << significant(b["dropped"].get<double>(), 3)
+    << "), the most probable:</p>\n<ol class=\"belief\">\n";
+  for (const json& w : b["top"])
+    o << "<li>" << significant(w["p"].get<double>(), 6) << " <code>" << esc(w["state"].dump())
+      << "</code></li>\n";
+  o << "</ol>\n";
+}
+
 void diagnosisLine(std::ostream& o, const json& t) {
   const json& g = t["diagnosis"];
   o << "<p class=\"diagnosis\">";
@@ -73,6 +86,7 @@ void diagnosisLine(std::ostream& o, const json& t) {
     o << "diagnosis: <b>unexplained</b>: no history of the trace leads to what was observed";
   o << "; belief from: <b>" << esc(t["belief_source"]) << "</b>; observation "
     << (t["observed_state"].is_null() ? "fixes no state" : "fixes the state") << "</p>\n";
+  beliefList(o, t["belief"]);
   if (g["alternatives"].empty()) return;
   o << "<ol class=\"alternatives\">\n";
   for (const json& a : g["alternatives"])

@@ -130,6 +130,7 @@ json taskJson(const Domain& d, const RunRecord& r, size_t i) {
       {"diagnosis", diagnosisJson(d, t.diagnosis)},
       {"belief_source", monitor::beliefSourceName(t.belief_source)},
       {"believed_state", toJson(d, t.believed_after)},
+      {"belief", mc::beliefJson(d, t)},
       {"true_state", toJson(d, now.state)},
       {"history_correct", scored.history_correct},
       {"state_correct", scored.state_correct},

@@ -8,6 +8,7 @@
 #include "controller/golog/eval.h"
 #include "controller/golog/parser.h"
 #include "controller/golog/reachability.h"
+#include "reasoning/action.h"
 #include "reasoning/expected_probability.h"
 
 namespace pegaso::golog {
@@ -35,6 +36,21 @@ int countGood(const golog::Library& lib, const golog::Goal& goal, const State& s
   int n = 0;
   for (PlaceId x = 0; x < lib.domain().numPayloads(); ++x) n += ev.callPred(pred, &x);
   return n;
+}
+
+// The worlds of b in which every action of the trace is possible on its way
+// when all succeed; in the others the instance counts as failed
+// (docs/theory.md, "The closed loop"). Their weights are not rescaled.
+Belief executableWorlds(const Domain& d, const Belief& b, const Plan& trace) {
+  Belief out;
+  for (const auto& [w, p] : b.worlds) {
+    State s = w;
+    bool possible = true;
+    for (size_t i = 0; i < trace.size() && possible; ++i)
+      if ((possible = poss(d, s, trace[i]))) progressInPlace(d, s, trace[i]);
+    if (possible) out.worlds.emplace_back(w, p);
+  }
+  return out;
 }
 
 // A ranking key: values within 1e-9 of each other fall on the same integer.
@@ -101,6 +117,12 @@ TaskChoice chooseTask(const golog::Library& lib, const golog::Goal& goal, const 
             evaluatePlan(d, model, belief, inst.trace, idealGoal(d, inst.ideal), value);
         inst.progress = e.expected_value;
         inst.ep = e.ep;
+        if (belief.worlds.size() > 1) {
+          const Belief possible = executableWorlds(d, belief, inst.trace);
+          inst.ep = possible.worlds.empty()
+                        ? 0
+                        : evaluatePlan(d, model, possible, inst.trace, idealGoal(d, inst.ideal)).ep;
+        }
         inst.safe = inst.ep >= settings.min_safety;
         out.instances.push_back(std::move(inst));
       }

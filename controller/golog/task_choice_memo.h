@@ -26,6 +26,9 @@ class TaskChoiceMemo {
   // first call for s and shared after. Safe to call from several threads;
   // what it throws is thrown again on the next call for s.
   std::shared_ptr<const TaskChoice> choose(const State& s);
+  // choose(s) for a belief known to be s; for a belief of several states,
+  // chooseTask over it, computed afresh.
+  std::shared_ptr<const TaskChoice> choose(const Belief& b);
 
   size_t size() const;     // states remembered now
   int64_t misses() const;  // choices computed so far

@@ -96,18 +96,18 @@ class Monitor::Impl {
                 const std::function<void(const TaskRecord&)>& after_task) const;
 
  private:
-  // Executes r's trace from the believed state and looks (r.executed,
-  // observation, looks, diagnosis).
-  void actAndLook(World& world, const State& believed, TaskRecord& r) const;
+  // Executes r's trace from the belief and looks (r.executed, observation,
+  // looks, diagnosis).
+  void actAndLook(World& world, const Belief& belief, TaskRecord& r) const;
   // Looks after `since` from `from` and diagnoses, looking again while the
   // settings ask for it (r.observation, looks, reasoning_seconds).
-  Diagnosis lookAndDiagnose(World& world, const State& from, Plan since, TaskRecord& r) const;
+  Diagnosis lookAndDiagnose(World& world, const Belief& from, Plan since, TaskRecord& r) const;
   // Whether to look again after `looks` looks at one point gave g.
   bool lookAgain(const Diagnosis& g, int looks) const;
-  // The diagnosis of k's percepts after its plan from its state, remembered.
-  Diagnosis diagnoseFrom(const PlanKey& k) const;
-  // The belief after r, and where it came from.
-  State believe(TaskRecord& r) const;
+  // The diagnosis of k's percepts after its plan from its belief, remembered.
+  Diagnosis diagnoseFrom(const BeliefPlanKey& k) const;
+  // The belief after r (r.belief_source, belief_dropped).
+  Belief believe(TaskRecord& r) const;
 
   const Domain& domain_;
   const golog::Library& lib_;
@@ -117,7 +117,7 @@ class Monitor::Impl {
   // What the monitor remembers, each for this many keys at most.
   static constexpr size_t kRemembered = 4096;
   mutable golog::TaskChoiceMemo choices_;
-  mutable Memo<PlanKey, Diagnosis, PlanKeyHash> diagnoses_;
+  mutable Memo<BeliefPlanKey, Diagnosis, BeliefPlanKeyHash> diagnoses_;
 };
 
 Monitor::Monitor(const Domain& d, const golog::Library& lib, const golog::Goal& goal,
@@ -149,11 +149,11 @@ bool ideal(const Diagnosis& g) {
   return true;
 }
 
-void Monitor::Impl::actAndLook(World& world, const State& believed, TaskRecord& r) const {
+void Monitor::Impl::actAndLook(World& world, const Belief& belief, TaskRecord& r) const {
   const Plan& trace = r.chosen.trace;
-  // Each look explains the actions since the last one, from the state the
-  // last one explained; the task's explanation is their chain.
-  State from = believed;
+  // Each look explains the actions since the last one, from the posterior
+  // the last one left; the task's explanation is their chain.
+  Belief from = belief;
   size_t first = 0;
   Event chain;
   double p = 1;
@@ -169,7 +169,7 @@ void Monitor::Impl::actAndLook(World& world, const State& believed, TaskRecord& 
     p *= r.diagnosis.best.probability;
     r.diagnosis.best.event = chain;
     r.diagnosis.best.probability = p;
-    from = r.diagnosis.state;
+    from = r.diagnosis.posterior;
     first = i + 1;
     // Looking after each action: what it sees is not the ideal progress,
     // so the rest of the trace is given up.
@@ -177,9 +177,9 @@ void Monitor::Impl::actAndLook(World& world, const State& believed, TaskRecord& 
   }
 }
 
-Diagnosis Monitor::Impl::lookAndDiagnose(World& world, const State& from, Plan since,
+Diagnosis Monitor::Impl::lookAndDiagnose(World& world, const Belief& from, Plan since,
                                          TaskRecord& r) const {
-  PlanKey key{from, std::move(since), {}};
+  BeliefPlanKey key{from, std::move(since), {}};
   for (int n = 1;; ++n) {
     r.observation = world.observe();
     const Percepts& seen = r.observation.percepts;
@@ -204,32 +204,35 @@ bool Monitor::Impl::lookAgain(const Diagnosis& g, int looks) const {
          g.state_posterior < settings_.look_again_below;
 }
 
-Diagnosis Monitor::Impl::diagnoseFrom(const PlanKey& k) const {
+Diagnosis Monitor::Impl::diagnoseFrom(const BeliefPlanKey& k) const {
   return *diagnoses_.get(k, [&] {
-    return diagnose(domain_, model_, Belief::known(k.from), k.plan, k.percepts, settings_.sensor,
-                    settings_.preference, settings_.k_alternatives);
+    return diagnose(domain_, model_, k.from, k.plan, k.percepts, settings_.sensor,
+                    settings_.preference, settings_.k_alternatives, true);
   });
 }
 
-State Monitor::Impl::believe(TaskRecord& r) const {
+Belief Monitor::Impl::believe(TaskRecord& r) const {
   if (r.diagnosis.consistent) {
     r.belief_source = BeliefSource::kExplained;
-    return r.diagnosis.state;
+    r.belief_dropped = r.diagnosis.posterior_dropped;
+    return r.diagnosis.posterior;
   }
   if (r.diagnosis.perceived) {
     r.belief_source = BeliefSource::kPerceived;
-    return *r.diagnosis.perceived;
+    return Belief::known(*r.diagnosis.perceived);
   }
   r.belief_source = BeliefSource::kExpected;
-  return r.executed == static_cast<int>(r.chosen.trace.size())
-             ? r.chosen.ideal
-             : idealOutcome(domain_, r.believed_before,
-                            Plan(r.chosen.trace.begin(), r.chosen.trace.begin() + r.executed));
+  return Belief::known(
+      r.executed == static_cast<int>(r.chosen.trace.size())
+          ? r.chosen.ideal
+          : idealOutcome(domain_, r.believed_before,
+                         Plan(r.chosen.trace.begin(), r.chosen.trace.begin() + r.executed)));
 }
 
 RunResult Monitor::Impl::run(World& world, const State& initial,
                              const std::function<void(const TaskRecord&)>& after_task) const {
   RunResult out;
+  Belief belief = Belief::known(initial);
   State believed = initial;
   for (;;) {
     if (goal_.holds(believed)) {
@@ -241,7 +244,7 @@ RunResult Monitor::Impl::run(World& world, const State& initial,
       break;
     }
     const auto t0 = Clock::now();
-    const std::shared_ptr<const golog::TaskChoice> choice = choices_.choose(believed);
+    const std::shared_ptr<const golog::TaskChoice> choice = choices_.choose(belief);
     const golog::TaskInstance* chosen = pickTask(domain_, *choice, believed);
     TaskRecord r;
     r.reasoning_seconds = secondsSince(t0);
@@ -257,7 +260,7 @@ RunResult Monitor::Impl::run(World& world, const State& initial,
     r.believed_before = believed;
     const double choosing = r.reasoning_seconds;
     try {
-      actAndLook(world, believed, r);
+      actAndLook(world, belief, r);
     } catch (const WorldFault& e) {
       out.stop = StopReason::kSimFault;
       out.fault = e.what();
@@ -265,7 +268,8 @@ RunResult Monitor::Impl::run(World& world, const State& initial,
       break;
     }
     out.reasoning_seconds += r.reasoning_seconds - choosing;
-    believed = r.believed_after = believe(r);
+    belief = r.belief_after = believe(r);
+    believed = r.believed_after = golog::believedState(belief);
     out.tasks.push_back(std::move(r));
     if (after_task) after_task(out.tasks.back());
   }

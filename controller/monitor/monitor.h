@@ -2,9 +2,9 @@
 // the believed state does not satisfy the goal, choose the best safe
 // executable task instance (recovery first: while a payload is in a bad
 // position, the best safe instance that brings one out of it), execute its
-// trace blindly, observe, diagnose, replace the belief by the explained
-// situation (by the perceived state when the observation is unexplained), up
-// to max_tasks tasks.
+// trace blindly, observe, diagnose, replace the belief by the diagnosis's
+// posterior over the states after the trace (by the perceived state when the
+// observation is unexplained), up to max_tasks tasks.
 #pragma once
 
 #include <functional>
@@ -30,7 +30,7 @@ const char* stopReasonName(StopReason r);
 
 // Where the belief after a task came from.
 enum class BeliefSource {
-  kExplained,  // the diagnosis's explained situation
+  kExplained,  // the diagnosis's posterior, led by its explained state
   kPerceived,  // unexplained: the state the percepts fix
   kExpected,   // unexplained and the percepts fix no state: the trace's ideal outcome
 };
@@ -54,7 +54,7 @@ struct TaskRecord {
   golog::TaskInstance chosen;                // the task, its trace, EP and expected progress
   std::vector<golog::TaskInstance> refused;  // instances under min_safety, best first
   std::vector<golog::TaskInstance> beaten;   // the other safe instances, best first
-  State believed_before;                     // the believed state the task was chosen in
+  State believed_before;    // the most probable state of the belief the task was chosen in
   int executed = 0;         // the actions of the trace executed (all, unless given up)
   Observation observation;  // the last look
   Diagnosis diagnosis;      // of the last look, against the executed actions
@@ -62,7 +62,11 @@ struct TaskRecord {
   // is how many looks `diagnosis` used.
   std::vector<Look> looks;
   BeliefSource belief_source = BeliefSource::kExplained;
-  State believed_after;          // the believed state after the task
+  // The belief after the task, most probable state first, and the share of
+  // the posterior its pruning left out (Diagnosis::posterior_dropped).
+  Belief belief_after;
+  double belief_dropped = 0;
+  State believed_after;          // its most probable state
   double reasoning_seconds = 0;  // choosing and diagnosing
 };
 

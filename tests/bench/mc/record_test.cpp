@@ -78,6 +78,20 @@ TEST(RunRecord, LooksOnlyWhenATaskLookedAgain) {
   EXPECT_EQ(toJsonLine(back), line);
 }
 
+TEST(RunRecord, ABeliefOnlyWhenItHeldSeveralStates) {
+  RunRecord r = sample();
+  EXPECT_EQ(toJsonLine(r).find("\"belief\""), std::string::npos);
+  r.tasks[0].belief = nlohmann::json{{"dropped", 0.0}, {"states", 2}, {"top", {{{"p", 0.75}}}}};
+  const std::string line = toJsonLine(r);
+  EXPECT_NE(line.find("\"belief\":{\"dropped\":0.0,\"states\":2,\"top\":[{\"p\":0.75}]}"),
+            std::string::npos)
+      << line;
+  const RunRecord back = fromJson(nlohmann::json::parse(line));
+  EXPECT_EQ(back.tasks[0].belief, r.tasks[0].belief);
+  EXPECT_FALSE(back.tasks[1].belief.has_value());
+  EXPECT_EQ(toJsonLine(back), line);
+}
+
 TEST(RunRecord, AMissingKeyIsAnError) {
   auto j = nlohmann::json::parse(toJsonLine(sample()));
   j.erase("injected");

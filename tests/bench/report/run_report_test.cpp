@@ -116,6 +116,32 @@ TEST(RunReport, AnUnexplainedObservationHasNoDiagnosedHistory) {
   EXPECT_THAT(report::reportHtml(j), HasSubstr("unexplained: no history of the trace agrees"));
 }
 
+TEST(RunReport, ABeliefOfSeveralStatesShowsItsMostProbable) {
+  Single w;
+  report::RunRecord r = oneTask(w, kIdeal, kIdeal, w.moved, w.moved);
+  monitor::TaskRecord& t = r.result.tasks[0];
+  State a = w.s0, b = w.moved, c = w.s0, e = w.moved;
+  applyExogenous(w.d, c, Exogenous::slip());
+  applyExogenous(w.d, e, Exogenous::slip());
+  t.belief_after = Belief{{{b, 0.5}, {a, 0.3}, {c, 0.15}, {e, 0.05}}};
+  t.belief_dropped = 2e-10;
+  const nlohmann::json j = report::reportJson(w.s, w.d, w.goal, r);
+  const nlohmann::json& belief = j["tasks"][0]["belief"];
+  EXPECT_EQ(belief["states"], 4);
+  EXPECT_EQ(belief["dropped"], 2e-10);
+  ASSERT_EQ(belief["top"].size(), 3u);
+  EXPECT_EQ(belief["top"][0]["p"], 0.5);
+  EXPECT_EQ(belief["top"][0]["state"], toJson(w.d, b));
+  EXPECT_EQ(belief["top"][2]["state"], toJson(w.d, c));
+  const std::string html = report::reportHtml(j);
+  EXPECT_THAT(html, HasSubstr("belief of 4 states"));
+  EXPECT_THAT(html, HasSubstr("<li>0.15 <code>"));
+  // One known state shows no list.
+  t.belief_after = Belief::known(b);
+  EXPECT_THAT(report::reportHtml(report::reportJson(w.s, w.d, w.goal, r)),
+              Not(HasSubstr("belief of")));
+}
+
 TEST(RunReport, EveryTextIsEscaped) {
   EXPECT_EQ(report::escapeHtml("<a href='x'>&\"</a>"),
             "&lt;a href=&#39;x&#39;&gt;&amp;&quot;&lt;/a&gt;");

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <stdexcept>
 
+#include "reasoning/expected_probability.h"
 #include "tests/controller/golog/test_util.h"
 
 namespace pegaso {
@@ -107,6 +109,27 @@ TEST_F(ChooseTask, TracesComeFromTheMostProbableWorld) {
   ASSERT_NE(solo, alone.instances.end());
   EXPECT_LT(it->ep, solo->ep);
   EXPECT_NEAR(it->ep, 0.7 * solo->ep, 1e-12);  // impossible in the other world
+}
+
+TEST_F(ChooseTask, AWorldWhereTheTraceIsNotExecutableCountsAsAFailure) {
+  // p2 already held: found's goTo(p2) and grasp(p2) are impossible there,
+  // though its moveTo(p2, l4) alone would reach the ideal outcome.
+  State held = towers(d, {{{"l1", {"p1"}}, {"l2", {"p3"}}}, {"p4"}, "p2", "p2"});
+  Belief b = Belief::weighted({{mixed, 0.6}, {held, 0.4}});
+  std::string found =
+      "found: " + toString(d, parsePlan(d, "goTo(p2); grasp(p2); moveTo(p2, l4); goTo(l0)"));
+  auto find = [&](const golog::TaskChoice& c) {
+    auto it = std::find_if(c.instances.begin(), c.instances.end(),
+                           [&](const auto& i) { return row(i) == found; });
+    if (it == c.instances.end()) throw std::logic_error("found is not listed");
+    return *it;
+  };
+  const golog::TaskInstance both = find(chooseTask(lib, goal, model, b, {}));
+  const golog::TaskInstance alone = find(choose(mixed));
+  EXPECT_NEAR(both.ep, 0.6 * alone.ep, 1e-12);
+  // Counted as the event tree has it, the held world would add its moveTo's success.
+  const double tree = evaluatePlan(d, model, b, both.trace, idealGoal(d, both.ideal)).ep;
+  EXPECT_GT(tree, both.ep + 0.3);
 }
 
 TEST_F(ChooseTask, WellPlacedCountsGoodTowers) {
