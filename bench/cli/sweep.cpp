@@ -74,6 +74,9 @@ Plan plan(const SweepOptions& o) {
   p.conditions = report::conditions(report::parseSigmas(o.depth, "--depth", kMaxSigma),
                                     report::parseSigmas(o.rgb, "--rgb", kMaxSigma));
   p.looks = {o.look_again_below, o.max_looks};
+  if (o.look_again_below > 0 && o.max_looks < 2)
+    throw InputError("--max-looks: " + std::to_string(o.max_looks) +
+                     " never looks again; --look-again-below above 0 needs 2 or more");
   p.world = o.world;
   checkOneLine(o.out, "--out");
   p.out = o.out;

@@ -340,9 +340,14 @@ class Parser {
     if (auto* v = find(e, "max_traces"))
       c.max_traces = within(*v, v->positiveInt(), 1, kMaxTraces, "", search);
     if (auto* v = find(e, "observe")) c.observe = v->oneOf({"after_task", "after_action"});
-    if (auto* v = find(e, "look_again_below")) c.look_again_below = v->numberIn(0, 1);
+    auto* again = find(e, "look_again_below");
+    if (again) c.look_again_below = again->numberIn(0, 1);
     if (auto* v = find(e, "max_looks"))
       c.max_looks = within(*v, v->positiveInt(), 1, kMaxLooks, "", "an observation that ends");
+    // A second look needs room for it (docs/scenario-format.md, "Validation").
+    if (again && c.look_again_below > 0 && c.max_looks < 2)
+      again->fail("above 0 looks again only with max_looks 2 or more (max_looks is " +
+                  std::to_string(c.max_looks) + "); set controller.max_looks");
   }
 
   void vision(const Field& f) {

@@ -122,6 +122,8 @@ TEST(SweepCommand, BadOptionsExitTwoAndWriteNothing) {
   expectInputError(sweep(out, "--jobs 0"), "--jobs");
   expectInputError(sweep(out, "--look-again-below 1.5"), "--look-again-below");
   expectInputError(sweep(out, "--max-looks 0"), "--max-looks");
+  expectInputError(sweep(out, "--max-looks 1"), "--max-looks: 1 never looks again");
+  expectInputError(sweep(out, "--look-again-below 0.5 --max-looks 1"), "needs 2 or more");
   EXPECT_FALSE(fs::exists(out));
   fs::create_directories(out);
   std::ofstream(out / "keep") << "x";
