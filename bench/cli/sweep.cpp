@@ -1,5 +1,5 @@
 // `pegaso sweep SCENARIO --runs N [--samples M] [--depth LIST] [--rgb LIST]
-// [--jobs J] [--seed S] [--world physics|model] [--look-again-below P]
+// [--both PAIRS] [--jobs J] [--seed S] [--world physics|model] [--look-again-below P]
 // [--max-looks K] --out DIR [--json]`: what the sensor model and the second
 // look buy under noise (docs/design.md, "Sweeps"). Per condition a sensor
 // model calibrated at its noise (DIR/sensors/<condition>.yaml), then three
@@ -45,7 +45,7 @@ constexpr double kMaxSigma = 1;
 
 struct SweepOptions {
   std::string scenario, runs, out, samples = "300", world = "physics";
-  std::string depth = "0,0.002,0.005,0.01", rgb = "0,0.05,0.1";
+  std::string depth = "0,0.002,0.005,0.01", rgb = "0,0.05,0.1", both = "0.05:0.005,0.1:0.01";
   std::optional<std::string> jobs, seed;
   double look_again_below = 0.9;
   int max_looks = 3;
@@ -72,7 +72,8 @@ Plan plan(const SweepOptions& o) {
                   : std::max(1u, std::thread::hardware_concurrency());
   p.seed = seedOr(o.seed, p.s.seed);
   p.conditions = report::conditions(report::parseSigmas(o.depth, "--depth", kMaxSigma),
-                                    report::parseSigmas(o.rgb, "--rgb", kMaxSigma));
+                                    report::parseSigmas(o.rgb, "--rgb", kMaxSigma),
+                                    report::parsePairs(o.both, "--both", kMaxSigma));
   p.looks = {o.look_again_below, o.max_looks};
   if (o.look_again_below > 0 && o.max_looks < 2)
     throw InputError("--max-looks: " + std::to_string(o.max_looks) +
@@ -178,6 +179,8 @@ void addSweep(CLI::App& app, Runner* selected) {
   cmd->add_option("--depth", opts->depth, "depth sigmas (m), each with rgb 0")
       ->capture_default_str();
   cmd->add_option("--rgb", opts->rgb, "rgb sigmas (full scale), each > 0 with depth 0")
+      ->capture_default_str();
+  cmd->add_option("--both", opts->both, "rgb:depth pairs, each with both above 0 (\"\": none)")
       ->capture_default_str();
   cmd->add_option("--jobs", opts->jobs, "worker threads (default: the hardware's)");
   cmd->add_option("--seed", opts->seed,

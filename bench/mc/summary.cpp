@@ -35,7 +35,13 @@ void Summary::add(const RunRecord& r) {
   goal_.add(r.goal_reached);
   goal_true_.add(r.goal_true);
   ++stops_[r.stop_reason];
+  int64_t streak = 0;
   for (const TaskResult& t : r.tasks) {
+    streak = t.state_correct ? 0 : streak + 1;
+    if (streak > longest_wrong_) {
+      longest_wrong_ = streak;
+      longest_wrong_run_ = r.run;
+    }
     all_.add(t);
     by_task_[t.task].add(t);
     unexplained_.add(!t.diagnosed_history);
@@ -93,6 +99,9 @@ Json Summary::toJson(const McParams& p, const Timing& t) const {
   j["injected"] = injectedJson();
   j["unexplained"] = {{"tasks", static_cast<int64_t>(std::llround(unexplained_.k))},
                       {"rate", mc::toJson(unexplained_.interval())}};
+  j["longest_wrong_streak"] = {
+      {"tasks", longest_wrong_},
+      {"run", longest_wrong_run_ >= 0 ? Json(longest_wrong_run_) : Json(nullptr)}};
   j["mismatches"] = {{"count", mismatches_}, {"runs", mismatch_runs_}};
   j["sim_faults"] = faultsJson();
   j["timing"] = {{"runs_per_second", t.runs_per_second},

@@ -31,6 +31,10 @@ class Summary {
   Interval goalRate() const { return goal_.interval(); }
   Interval stateAccuracy() const { return all_.state.interval(); }
   Interval historyAccuracy() const { return all_.history.interval(); }
+  // The most consecutive tasks of one run whose belief after them was wrong,
+  // and the first run (index) with that many; -1 while no belief was wrong.
+  int64_t longestWrongStreak() const { return longest_wrong_; }
+  int64_t longestWrongRun() const { return longest_wrong_run_; }
 
   // summary.json: the parameters, the figures, and last "timing" (the only
   // key whose content varies between runs of one MC).
@@ -53,6 +57,7 @@ class Summary {
   Calibration calibration_;
   Tallies injected_{};
   int64_t mismatches_ = 0, mismatch_runs_ = 0;
+  int64_t longest_wrong_ = 0, longest_wrong_run_ = -1;
   std::map<std::string, int64_t> faults_;
   RunSeconds seconds_;
 };

@@ -91,6 +91,13 @@ std::string accuracyRows(const json& s) {
          keyed("calibration", "calibration", calibrationLine(s["calibration"]));
 }
 
+// The most consecutive wrong beliefs of one run, and the run.
+std::string wrongStreak(const json& s) {
+  const json& w = s["longest_wrong_streak"];
+  if (w["run"].is_null()) return "0 tasks";
+  return esc(w["tasks"]) + " tasks (run " + esc(w["run"]) + ")";
+}
+
 // The summary's rows of what went wrong, how fast, and the gates.
 std::string otherRows(const json& s, const std::vector<mc::Gate>& gates) {
   const json& t = s["timing"];
@@ -98,6 +105,7 @@ std::string otherRows(const json& s, const std::vector<mc::Gate>& gates) {
   return keyed("unexplained", "unexplained",
                esc(s["unexplained"]["tasks"]) + " tasks, rate " +
                    interval(s["unexplained"]["rate"])) +
+         keyed("longest_wrong_streak", "longest wrong streak", wrongStreak(s)) +
          keyed("mismatches", "mismatches",
                esc(s["mismatches"]["count"]) + " in " + esc(s["mismatches"]["runs"]) + " runs") +
          keyed("sim_faults", "sim faults",

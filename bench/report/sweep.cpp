@@ -49,12 +49,38 @@ std::vector<double> parseSigmas(const std::string& text, const std::string& opti
   return out;
 }
 
-std::vector<Condition> conditions(const std::vector<double>& depth,
-                                  const std::vector<double>& rgb) {
+std::vector<Condition> parsePairs(const std::string& text, const std::string& option, double max) {
+  std::vector<Condition> out;
+  if (text.empty()) return out;
+  std::istringstream in(text);
+  std::string part;
+  const std::string expected = ": expected rgb:depth pairs of numbers in [0, " + shortest(max) +
+                               "] separated by commas, got ";
+  while (std::getline(in, part, ',')) {
+    const size_t colon = part.find(':');
+    const std::optional<double> rgb =
+        colon == std::string::npos ? std::nullopt : sigma(part.substr(0, colon), max);
+    const std::optional<double> depth =
+        colon == std::string::npos ? std::nullopt : sigma(part.substr(colon + 1), max);
+    if (!rgb || !depth) throw InputError(option + expected + pegaso::quoted(text));
+    const Condition c{*rgb, *depth};
+    if (std::any_of(out.begin(), out.end(),
+                    [&](const Condition& o) { return o.rgb == c.rgb && o.depth == c.depth; }))
+      throw InputError(option + ": " + pegaso::quoted(part) + " given twice");
+    out.push_back(c);
+  }
+  if (text.back() == ',') throw InputError(option + expected + pegaso::quoted(text));
+  return out;
+}
+
+std::vector<Condition> conditions(const std::vector<double>& depth, const std::vector<double>& rgb,
+                                  const std::vector<Condition>& both) {
   std::vector<Condition> out;
   for (double d : depth) out.push_back({0, d});
   for (double r : rgb)
     if (r > 0) out.push_back({r, 0});
+  for (const Condition& c : both)
+    if (c.rgb > 0 && c.depth > 0) out.push_back(c);
   return out;
 }
 
@@ -76,7 +102,7 @@ Json modeRow(const Json& summary) {
   j["runs"] = summary["runs"];
   j["tasks"] = summary["tasks"];
   for (const char* key : {"state_accuracy", "history_accuracy", "optimal_history_accuracy",
-                          "goal_rate", "unexplained"})
+                          "goal_rate", "unexplained", "longest_wrong_streak"})
     j[key] = summary[key];
   return j;
 }
@@ -92,15 +118,15 @@ std::string sensorFileComment(const ScenarioFile& s, int64_t samples, uint64_t s
 std::string markdownTable(const Json& sweep) {
   std::ostringstream o;
   o << "| rgb sigma | depth sigma (m) | mode | runs | tasks | state accuracy | history accuracy "
-       "| optimal history accuracy | goal rate | unexplained |\n"
-    << "|---:|---:|---|---:|---:|---|---|---|---|---:|\n";
+       "| optimal history accuracy | goal rate | unexplained | longest wrong streak |\n"
+    << "|---:|---:|---|---:|---:|---|---|---|---|---:|---:|\n";
   for (const Json& c : sweep["conditions"])
     for (const auto& [mode, m] : c["modes"].items())
       o << "| " << shortest(c["rgb_sigma"].get<double>()) << " | "
         << shortest(c["depth_sigma"].get<double>()) << " | " << mode << " | " << m["runs"] << " | "
         << m["tasks"] << " | " << cell(m["state_accuracy"]) << " | " << cell(m["history_accuracy"])
         << " | " << cell(m["optimal_history_accuracy"]) << " | " << cell(m["goal_rate"]) << " | "
-        << m["unexplained"]["tasks"] << " |\n";
+        << m["unexplained"]["tasks"] << " | " << m["longest_wrong_streak"]["tasks"] << " |\n";
   return o.str();
 }
 

@@ -1,6 +1,6 @@
 // `pegaso sweep` (docs/design.md, "Sweeps"): what the sensor model and the
 // second look buy under noise. The conditions (each depth sigma with rgb 0,
-// each rgb sigma > 0 with depth 0), the scenario of each condition and mode,
+// each rgb sigma > 0 with depth 0, and pairs of both), the scenario of each condition and mode,
 // and sweep.json's rows and sweep.md's table made from the modes' summaries.
 #pragma once
 
@@ -25,8 +25,15 @@ struct Condition {
 // twice. Throws InputError("<option>: ...") otherwise.
 std::vector<double> parseSigmas(const std::string& text, const std::string& option, double max);
 
-// Each depth sigma with rgb 0, then each rgb sigma > 0 with depth 0.
-std::vector<Condition> conditions(const std::vector<double>& depth, const std::vector<double>& rgb);
+// A list of noises together for `option` ("0.05:0.005,0.1:0.01"): rgb and
+// depth sigma pairs, each sigma in [0, max], none twice; "" is none.
+// Throws InputError("<option>: ...") otherwise.
+std::vector<Condition> parsePairs(const std::string& text, const std::string& option, double max);
+
+// Each depth sigma with rgb 0, then each rgb sigma > 0 with depth 0, then
+// each pair of `both` that is neither of those.
+std::vector<Condition> conditions(const std::vector<double>& depth, const std::vector<double>& rgb,
+                                  const std::vector<Condition>& both = {});
 
 // zero_one: no sensor model; calibrated: the condition's; second_look: the
 // condition's and the second look.

@@ -89,7 +89,8 @@ std::string table(const json& sweep) {
   std::string t =
       "<table class=\"sweep\" id=\"sweep\">\n<tr><th>rgb sigma</th><th>depth sigma (m)</th>"
       "<th>mode</th><th>runs</th><th>tasks</th><th>state accuracy</th><th>history accuracy</th>"
-      "<th>optimal history accuracy</th><th>goal rate</th><th>unexplained</th></tr>\n";
+      "<th>optimal history accuracy</th><th>goal rate</th><th>unexplained</th>"
+      "<th>longest wrong streak</th></tr>\n";
   for (const json& c : sweep["conditions"])
     for (const auto& [mode, m] : c["modes"].items())
       t += "<tr data-condition=\"" + report::esc(c["name"]) + "\" data-mode=\"" +
@@ -99,7 +100,8 @@ std::string table(const json& sweep) {
            "</td><td class=\"num\">" + report::esc(m["tasks"]) + "</td>" +
            cell(m["state_accuracy"]) + cell(m["history_accuracy"]) +
            cell(m["optimal_history_accuracy"]) + cell(m["goal_rate"]) + "<td class=\"num\">" +
-           report::esc(m["unexplained"]["tasks"]) + "</td></tr>\n";
+           report::esc(m["unexplained"]["tasks"]) + "</td><td class=\"num\">" +
+           report::esc(m["longest_wrong_streak"]["tasks"]) + "</td></tr>\n";
   return t + "</table>\n";
 }
 

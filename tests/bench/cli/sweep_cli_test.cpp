@@ -51,8 +51,9 @@ void expectModeRow(const fs::path& dir, const Json& row) {
     EXPECT_GE(row[key]["hi"].get<double>(), row[key]["value"].get<double>()) << key;
   }
   EXPECT_LE(row["unexplained"]["tasks"].get<int64_t>(), row["tasks"].get<int64_t>());
-  for (const char* key : {"runs", "tasks", "state_accuracy", "history_accuracy",
-                          "optimal_history_accuracy", "goal_rate", "unexplained"})
+  for (const char* key :
+       {"runs", "tasks", "state_accuracy", "history_accuracy", "optimal_history_accuracy",
+        "goal_rate", "unexplained", "longest_wrong_streak"})
     EXPECT_EQ(row[key], s[key]) << key;
   EXPECT_EQ(s["mc"]["seed"], 11);
 }
@@ -60,10 +61,12 @@ void expectModeRow(const fs::path& dir, const Json& row) {
 TEST(SweepCommand, WritesEveryConditionAndModeWithCountsThatAddUp) {
   const fs::path dir = testDir("sweep");
   const fs::path out = dir / "sweep";
-  const Result r = sweep(out, "--depth 0,0.01 --rgb 0.1 --jobs 2");
+  const Result r = sweep(out, "--depth 0,0.01 --rgb 0.1 --both 0.1:0.01,0:0.01 --jobs 2");
   ASSERT_EQ(r.code, 0) << r.err;
   const Json j = Json::parse(readAll(out / "sweep.json"));
-  const std::vector<std::string> names{"rgb0_depth0", "rgb0_depth0.01", "rgb0.1_depth0"};
+  // 0:0.01 is already a depth condition: not twice.
+  const std::vector<std::string> names{"rgb0_depth0", "rgb0_depth0.01", "rgb0.1_depth0",
+                                       "rgb0.1_depth0.01"};
   ASSERT_EQ(j["conditions"].size(), names.size());
   for (size_t c = 0; c < names.size(); ++c) {
     const Json& cond = j["conditions"][c];
@@ -80,8 +83,9 @@ TEST(SweepCommand, WritesEveryConditionAndModeWithCountsThatAddUp) {
   EXPECT_EQ(j["sweep"]["samples"], 4);
   // sweep.md: a head, a rule and a row per condition and mode; printed too.
   const std::string md = readAll(out / "sweep.md");
-  EXPECT_EQ(lines(md), 2u + 9u);
+  EXPECT_EQ(lines(md), 2u + 12u);
   EXPECT_THAT(md, HasSubstr("| 0.1 | 0 | second_look | 2 |"));
+  EXPECT_THAT(md, HasSubstr("| 0.1 | 0.01 | calibrated | 2 |"));
   EXPECT_THAT(r.out, HasSubstr(md));
   const std::string page = readAll(out / "report.html");
   EXPECT_THAT(page, HasSubstr("data-condition=\"rgb0.1_depth0\" data-mode=\"calibrated\""));
@@ -94,8 +98,8 @@ TEST(SweepCommand, WritesEveryConditionAndModeWithCountsThatAddUp) {
 
 TEST(SweepCommand, SameSeedSameSweepWhateverTheJobs) {
   const fs::path dir = testDir("sweep");
-  ASSERT_EQ(sweep(dir / "a", "--depth 0.01 --rgb 0 --jobs 1").code, 0);
-  ASSERT_EQ(sweep(dir / "b", "--depth 0.01 --rgb 0 --jobs 2").code, 0);
+  ASSERT_EQ(sweep(dir / "a", "--depth 0.01 --rgb 0 --both '' --jobs 1").code, 0);
+  ASSERT_EQ(sweep(dir / "b", "--depth 0.01 --rgb 0 --both '' --jobs 2").code, 0);
   Json a = Json::parse(readAll(dir / "a" / "sweep.json"));
   Json b = Json::parse(readAll(dir / "b" / "sweep.json"));
   ASSERT_TRUE(a.contains("timing"));
@@ -116,6 +120,9 @@ TEST(SweepCommand, BadOptionsExitTwoAndWriteNothing) {
   expectInputError(sweep(out, "--depth 0.01,0.01"), "--depth: \"0.01\" given twice");
   expectInputError(sweep(out, "--rgb -0.1"), "--rgb: expected numbers");
   expectInputError(sweep(out, "--rgb 2"), "--rgb: expected numbers in [0, 1]");
+  expectInputError(sweep(out, "--both 0.1"), "--both: expected rgb:depth pairs");
+  expectInputError(sweep(out, "--both 0.1:x"), "--both: expected rgb:depth pairs");
+  expectInputError(sweep(out, "--both 0.1:0.01,0.1:0.01"), "--both: \"0.1:0.01\" given twice");
   expectInputError(pegaso("sweep " + shellQuote(kScenario) + " --runs 2 --samples 0 --out " +
                           shellQuote(out.string())),
                    "--samples: expected a whole number");

@@ -77,6 +77,23 @@ TEST(Summary, RatesAndAccuracies) {
   EXPECT_DOUBLE_EQ(j["timing"]["seconds"]["total"].get<double>(), 4.0);
 }
 
+// The longest run of wrong beliefs counts consecutive tasks only, within one
+// run, and names the first run that reached it.
+TEST(Summary, LongestWrongStreak) {
+  Summary s;
+  EXPECT_EQ(s.toJson(McParams{}, Timing{})["longest_wrong_streak"]["run"], nullptr);
+  const TaskResult right = task("found", true, true, 0.9, 0.8);
+  const TaskResult wrong = task("found", false, true, 0.9, 0.8);
+  s.add(run(0, "goal", {wrong, right, wrong, wrong, right, wrong}));
+  s.add(run(1, "goal", {wrong}));  // does not continue run 0's last one
+  s.add(run(2, "max_tasks", {right, wrong, wrong, wrong}));
+  s.add(run(3, "max_tasks", {wrong, wrong, wrong}));  // ties with run 2
+  const auto j = s.toJson(McParams{}, Timing{});
+  EXPECT_EQ(j["longest_wrong_streak"]["tasks"], 3);
+  EXPECT_EQ(j["longest_wrong_streak"]["run"], 2);
+  EXPECT_EQ(s.longestWrongStreak(), 3);
+}
+
 TEST(Summary, InjectedAgainstExpected) {
   const auto j = sample().toJson(McParams{}, Timing{})["injected"];
   EXPECT_EQ(j["fall"]["observed"], 1);
