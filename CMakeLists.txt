@@ -49,6 +49,8 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 # Clips: VP9 in WebM through FFmpeg's libraries (bench/io/clip.h).
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+# The MC's runs files: lines in zstd frames (bench/mc/zstd_frames.h).
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 # Debian's mujoco target names /usr/include/libqhull_r/, which exists only with
 # libqhull-dev; keep the include directories that exist.
 get_target_property(_mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)

@@ -14,17 +14,19 @@ case "$mode" in run|test) ;; *) echo "usage: bench/quickstart.sh run|test" >&2; 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
 
-# What pegaso needs (FFmpeg's libraries encode the clips of pegaso run; gnuplot draws
-# the plots of pegaso mc's report.html at run time);
+# What pegaso needs (FFmpeg's libraries encode the clips of pegaso run; libzstd
+# compresses pegaso mc's runs.jsonl.zst; gnuplot draws the plots of pegaso mc's
+# report.html at run time);
 # the tests and benchmarks need GoogleTest and Google Benchmark too.
 packages=(g++ cmake make pkg-config libmujoco-dev libosmesa6-dev libopencv-dev libfcl-dev
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libspng-dev
-  libavcodec-dev libavformat-dev libswscale-dev gnuplot-nox)
+  libavcodec-dev libavformat-dev libswscale-dev libzstd-dev gnuplot-nox)
 # report.html's test opens the page in headless Chromium and reads it with python3;
 # bench/slurm's test starts a private Slurm cluster (slurm-wlm, munge); the JUnit
-# reports' tests validate them with xmllint (libxml2-utils).
+# reports' tests validate them with xmllint (libxml2-utils); bench/slurm's test reads
+# runs.jsonl.zst in Debian's python3 (python3-zstandard).
 [ "$mode" = test ] && packages+=(libgtest-dev libgmock-dev libbenchmark-dev chromium python3
-  slurm-wlm munge libxml2-utils)
+  slurm-wlm munge libxml2-utils python3-zstandard)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -53,7 +53,7 @@ std::optional<std::string> writeReport(const std::filesystem::path& dir,
     return {};
   } catch (const std::exception& e) {
     return (dir / "report.html").string() + " not written: " + e.what() +
-           "; runs.jsonl and summary.json are complete";
+           "; the runs and summary.json are complete";
   }
 }
 
@@ -67,7 +67,7 @@ std::optional<std::string> writeJunit(const std::filesystem::path& file,
     return {};
   } catch (const std::exception& e) {
     return "--junit: " + file.string() + " not written: " + e.what() +
-           "; runs.jsonl and summary.json are complete";
+           "; the runs and summary.json are complete";
   }
 }
 
@@ -83,6 +83,13 @@ void GateOptions::addTo(CLI::App* cmd) {
   cmd->add_option("--junit", junit,
                   "write a JUnit XML report of the gates (without gates: of the headline "
                   "figures) to this file");
+}
+
+void addRunsFormat(CLI::App* cmd, std::string& format) {
+  cmd->add_option("--runs-format", format,
+                  "zst: the runs' lines in zstd frames, runs.jsonl.zst; jsonl: plain runs.jsonl")
+      ->check(CLI::IsMember({"zst", "jsonl"}))
+      ->capture_default_str();
 }
 
 std::vector<mc::Gate> GateOptions::gates() const {

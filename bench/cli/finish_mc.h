@@ -1,7 +1,7 @@
 // What `pegaso mc`, `pegaso merge` and `pegaso sweep` share (docs/design.md,
-// "Monte Carlo"): the gate options, and finishing an MC's folder: summary.json, then its page
-// report.html and the gates' JUnit report (--junit), the summary printed, the gates checked
-// (exit 3 when one fails).
+// "Monte Carlo"): the gate options, --runs-format, and finishing an MC's folder: summary.json, then
+// its page report.html and the gates' JUnit report (--junit), the summary printed, the gates
+// checked (exit 3 when one fails).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -26,6 +26,10 @@ struct GateOptions {
   // written (io::checkOutputFile), before anything is run.
   std::optional<std::filesystem::path> junitFile() const;
 };
+
+// --runs-format zst|jsonl into `format` (default zst: runs.jsonl.zst; jsonl:
+// plain runs.jsonl).
+void addRunsFormat(CLI::App* cmd, std::string& format);
 
 // Writes DIR/summary.json, then DIR/report.html (bench/report/mc_html.h)
 // and the JUnit report to `junit` when given (bench/report/junit.h);

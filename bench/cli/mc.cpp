@@ -1,9 +1,10 @@
 // `pegaso mc SCENARIO --runs N [--jobs J] [--seed S] [--out DIR]
-// [--world physics|model] [--shard K/N] [--resume] [--min-...] [--junit FILE]
-// [--json]`: the closed loop of `pegaso run` on N seeds (docs/design.md,
-// "Monte Carlo"). Run i has world seed runSeed(S, i); J threads, each with its own
-// worlds; DIR/runs.jsonl gets one line per run in index order as runs end,
-// DIR/summary.json the statistics at the end. --resume continues a killed MC
+// [--world physics|model] [--shard K/N] [--resume] [--runs-format zst|jsonl]
+// [--min-...] [--junit FILE] [--json]`: the closed loop of `pegaso run` on N
+// seeds (docs/design.md, "Monte Carlo"). Run i has world seed runSeed(S, i);
+// J threads, each with its own worlds; DIR/runs.jsonl.zst (or runs.jsonl)
+// gets one line per run in index order as runs end, DIR/summary.json the
+// statistics at the end. --resume continues a killed MC
 // in its folder; --shard K/N runs the indices i with i % N == K - 1.
 #include <unistd.h>
 
@@ -39,7 +40,7 @@ constexpr int64_t kMaxRuns = 1000000000;
 constexpr int64_t kMaxJobs = 256;
 
 struct McOptions {
-  std::string scenario, runs, out, world = "physics", shard = "1/1";
+  std::string scenario, runs, out, world = "physics", shard = "1/1", runs_format = "zst";
   std::optional<std::string> jobs, seed;
   bool resume = false, json = false;
   GateOptions gates;
@@ -60,13 +61,11 @@ struct Recorder {
   }
 };
 
-// Runs the runs of `indices` that DIR/runs.jsonl does not hold yet,
-// appending each as it ends; `rec` gets every run, recorded before or now.
-mc::Timing runRest(const fs::path& out, const std::vector<int64_t>& indices, uint64_t seed,
+// Runs the runs of `indices` that `rec` has not got yet (those the runs file
+// held), appending each to the file as it ends.
+mc::Timing runRest(const fs::path& file, const std::vector<int64_t>& indices, uint64_t seed,
                    const std::vector<std::unique_ptr<mc::Trial>>& trials, Recorder& rec) {
-  const mc::RunLines before = mc::readRuns(out / "runs.jsonl", indices, true);
-  for (const mc::RunRecord& r : before.records) rec.add(r);
-  mc::RunsAppender runs(out / "runs.jsonl");
+  mc::RunsAppender runs(file);
   mc::Progress progress(static_cast<int64_t>(indices.size()), rec.done,
                         mc::Progress::stderrIsTerminal());
   const auto t0 = Clock::now();
@@ -76,6 +75,7 @@ mc::Timing runRest(const fs::path& out, const std::vector<int64_t>& indices, uin
     rec.add(r);
     progress.update(rec.done, rec.state_correct, rec.tasks);
   });
+  runs.finish();
   progress.finish();
   mc::Timing timing;
   timing.wall_seconds = secondsSince(t0);
@@ -99,7 +99,12 @@ int mc(const McOptions& o) {
   const std::optional<fs::path> junit = o.gates.junitFile();
   const fs::path out = o.out.empty() ? fs::path("out") / s.name / "mc" : fs::path(o.out);
   io::checkOutputFolder(out, o.out.empty() ? "the output folder" : "--out");
-  mc::checkFolder(out, p, o.resume);
+  const mc::RunsFormat format = mc::parseRunsFormat(o.runs_format);
+  mc::checkFolder(out, p, o.resume, format);
+  const fs::path file = mc::runsFile(out, format);
+  const std::vector<int64_t> indices = mc::shardIndices(p.runs, p.shard);
+  Recorder rec;  // the runs recorded, read before anything is written
+  for (const mc::RunRecord& r : mc::readRuns(file, indices, true).records) rec.add(r);
   const mc::WorldFactory factory = physics::worldFactory(s, o.world);
   std::vector<std::unique_ptr<mc::Trial>> trials;
   for (int64_t t = 0; t < jobs; ++t) trials.push_back(std::make_unique<mc::Trial>(s, factory));
@@ -108,8 +113,7 @@ int mc(const McOptions& o) {
   fs::remove(out / "summary.json");  // written again last: its presence says complete
   fs::remove(out / "report.html");   // and its page after it
   if (junit) fs::remove(*junit);     // and the gates' report: none stale if the MC stops
-  Recorder rec;
-  const mc::Timing timing = runRest(out, mc::shardIndices(p.runs, p.shard), p.seed, trials, rec);
+  const mc::Timing timing = runRest(file, indices, p.seed, trials, rec);
   return finishMc(out, rec.summary, p, timing, o.json, gates, junit);
 }
 
@@ -118,7 +122,7 @@ int mc(const McOptions& o) {
 void addMc(CLI::App& app, Runner* selected) {
   auto opts = std::make_shared<McOptions>();
   auto* cmd = app.add_subcommand(
-      "mc", "Monte Carlo of the closed loop over many seeds: runs.jsonl, summary.json, gates");
+      "mc", "Monte Carlo of the closed loop over many seeds: runs.jsonl.zst, summary.json, gates");
   cmd->add_option("SCENARIO", opts->scenario, "scenario file (YAML)")->required();
   cmd->add_option("--runs", opts->runs, "number of runs (seeds)")->required();
   cmd->add_option("--jobs", opts->jobs, "worker threads (default: the hardware's)");
@@ -131,6 +135,7 @@ void addMc(CLI::App& app, Runner* selected) {
   cmd->add_option("--shard", opts->shard, "run only shard K of N: the indices i with i % N = K-1")
       ->capture_default_str();
   cmd->add_flag("--resume", opts->resume, "continue the MC recorded in --out");
+  addRunsFormat(cmd, opts->runs_format);
   opts->gates.addTo(cmd);
   cmd->add_flag("--json", opts->json, "print summary.json's content on one line");
   cmd->callback([selected, opts] { *selected = [opts] { return mc(*opts); }; });

@@ -1,10 +1,10 @@
 // `pegaso sweep SCENARIO --runs N [--samples M] [--depth LIST] [--rgb LIST]
 // [--both PAIRS] [--jobs J] [--seed S] [--world physics|model] [--look-again-below P]
-// [--max-looks K] --out DIR [--json]`: what the sensor model and the second
-// look buy under noise (docs/design.md, "Sweeps"). Per condition a sensor
-// model calibrated at its noise (DIR/sensors/<condition>.yaml), then three
-// MCs of N runs (DIR/<condition>/<mode>/: mc.json, runs.jsonl,
-// summary.json); DIR/sweep.json, sweep.md and report.html compare them.
+// [--max-looks K] [--runs-format zst|jsonl] --out DIR [--json]`: what the sensor model and the
+// second look buy under noise (docs/design.md, "Sweeps"). Per condition a sensor model calibrated
+// at its noise (DIR/sensors/<condition>.yaml), then three MCs of N runs (DIR/<condition>/<mode>/:
+// mc.json, runs.jsonl.zst or runs.jsonl, summary.json); DIR/sweep.json, sweep.md and report.html
+// compare them.
 #include "bench/report/sweep.h"
 
 #include <algorithm>
@@ -44,7 +44,7 @@ constexpr int64_t kMaxJobs = 256;
 constexpr double kMaxSigma = 1;
 
 struct SweepOptions {
-  std::string scenario, runs, out, samples = "300", world = "physics";
+  std::string scenario, runs, out, samples = "300", world = "physics", runs_format = "zst";
   std::string depth = "0,0.002,0.005,0.01", rgb = "0,0.05,0.1", both = "0.05:0.005,0.1:0.01";
   std::optional<std::string> jobs, seed;
   double look_again_below = 0.9;
@@ -60,6 +60,7 @@ struct Plan {
   uint64_t seed = 0;
   report::Looks looks;
   std::string world;
+  mc::RunsFormat runs_format = mc::RunsFormat::kZst;
   fs::path out;
 };
 
@@ -79,6 +80,7 @@ Plan plan(const SweepOptions& o) {
     throw InputError("--max-looks: " + std::to_string(o.max_looks) +
                      " never looks again; --look-again-below above 0 needs 2 or more");
   p.world = o.world;
+  p.runs_format = mc::parseRunsFormat(o.runs_format);
   checkOneLine(o.out, "--out");
   p.out = o.out;
   io::checkOutputFolder(p.out, "--out");
@@ -96,13 +98,14 @@ Json runMode(const ScenarioFile& s, const Plan& p, const fs::path& dir) {
   for (int64_t t = 0; t < p.jobs; ++t) trials.push_back(std::make_unique<mc::Trial>(s, factory));
   io::writeFileAtomic(dir / "mc.json", mc::toJson(params).dump(2) + "\n");
   mc::Summary summary;
-  mc::RunsAppender runs(dir / "runs.jsonl");
+  mc::RunsAppender runs(mc::runsFile(dir, p.runs_format));
   const auto t0 = Clock::now();
   mc::runAll(mc::shardIndices(p.runs, params.shard), p.seed, trials,
              [&](const mc::RunRecord& r, const std::string& line) {
                runs.append(line);
                summary.add(r);
              });
+  runs.finish();
   mc::Timing timing;
   timing.wall_seconds = secondsSince(t0);
   timing.runs_per_second = timing.wall_seconds > 0 ? p.runs / timing.wall_seconds : 0;
@@ -196,6 +199,7 @@ void addSweep(CLI::App& app, Runner* selected) {
   cmd->add_option("--max-looks", opts->max_looks, "second_look: looks per observation at most")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
+  addRunsFormat(cmd, opts->runs_format);
   cmd->add_option("--out", opts->out, "output folder (new or empty)")->required();
   cmd->add_flag("--json", opts->json, "print sweep.json's content on one line");
   cmd->callback([selected, opts] { *selected = [opts] { return runSweep(*opts); }; });

@@ -70,7 +70,8 @@ Merged mergeShards(const std::vector<fs::path>& dirs) {
   for (auto& [k, f] : shards) {
     const std::vector<int64_t> indices = shardIndices(f.params.runs, f.params.shard);
     const Timing t = shardTiming(f.dir);
-    f.runs = readRuns(f.dir / "runs.jsonl", indices, false);
+    f.runs =
+        readRuns(findRunsFile(f.dir).value_or(runsFile(f.dir, RunsFormat::kZst)), indices, false);
     if (f.runs.records.size() != indices.size())
       throw InputError(f.dir.string() + ": " + std::to_string(f.runs.records.size()) + " of the " +
                        std::to_string(indices.size()) + " runs of shard " + f.params.shard.text() +

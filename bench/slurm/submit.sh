@@ -5,7 +5,7 @@
 # as a job that starts once every task has succeeded (--dependency=afterok)
 # and is cancelled when one fails (--kill-on-invalid-dep=yes). OUT then holds
 # what the unsharded `pegaso mc` would have written there (mc.json,
-# runs.jsonl, summary.json; timing aside), the shard folders and logs/ (each
+# runs.jsonl.zst, summary.json; timing aside), the shard folders and logs/ (each
 # job's output). Jobs run in the folder this script is called from.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -78,7 +78,10 @@ check() {
   [[ $shards =~ ^[1-9][0-9]*$ ]] || fail "--shards must be a positive number, not '$shards'" usage
   [[ $cpus =~ ^[1-9][0-9]*$ ]] || fail "--cpus must be a positive number, not '$cpus'" usage
   [ -n "$out" ] || fail "--out is required" usage
-  [ ! -e "$out/runs.jsonl" ] || fail "$out/runs.jsonl: OUT already holds a merged MC; choose another --out"
+  local runs
+  for runs in "$out/runs.jsonl.zst" "$out/runs.jsonl"; do
+    [ ! -e "$runs" ] || fail "$runs: OUT already holds a merged MC; choose another --out"
+  done
   if [ -z "$pegaso" ]; then
     pegaso=$here/../../build/bench/pegaso
     [ -x "$pegaso" ] || pegaso=$(command -v pegaso) || fail "no pegaso binary: build it or give --pegaso"

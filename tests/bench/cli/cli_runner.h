@@ -12,6 +12,9 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <string_view>
+
+#include "bench/mc/zstd_frames.h"
 
 namespace pegaso::testing_cli {
 
@@ -27,6 +30,16 @@ inline std::string readAll(const fs::path& p) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// The lines of an MC folder's runs: runs.jsonl.zst decoded, else runs.jsonl.
+inline std::string runsText(const fs::path& dir) {
+  if (!fs::exists(dir / "runs.jsonl.zst")) return readAll(dir / "runs.jsonl");
+  std::string text;
+  const std::string bytes = readAll(dir / "runs.jsonl.zst");
+  mc::decodeFrames(bytes, (dir / "runs.jsonl.zst").string(),
+                   [&](std::string_view frame, int) { text += frame; });
+  return text;
 }
 
 inline std::string shellQuote(const std::string& s) { return "'" + s + "'"; }

@@ -1,7 +1,9 @@
 // `pegaso mc` and `pegaso merge` as a user runs them (docs/design.md, "Monte
 // Carlo"): results independent of --jobs, gates exit 3 naming the gate, a
-// killed MC resumed to the uninterrupted one's results, shards merged to the
-// unsharded MC's, folders never overwritten, one physics MC on two threads.
+// killed MC resumed to the uninterrupted one's results in either runs
+// format, shards merged to the unsharded MC's whatever their formats,
+// folders never overwritten, a damaged runs file refused, one physics MC on
+// two threads.
 #include <fcntl.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -18,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/mc/zstd_frames.h"
 #include "tests/bench/cli/cli_runner.h"
 
 namespace pegaso::testing_cli {
@@ -33,10 +36,10 @@ std::string mc(const std::string& scenario, const fs::path& out, const std::stri
          args;
 }
 
-// runs.jsonl without each line's "seconds" (the last key, the only one
+// The runs' lines without their "seconds" (the last key, the only one
 // that varies between runs of one MC).
 std::vector<std::string> runsWithoutSeconds(const fs::path& dir) {
-  std::istringstream in(readAll(dir / "runs.jsonl"));
+  std::istringstream in(runsText(dir));
   std::vector<std::string> out;
   for (std::string line; std::getline(in, line);) {
     const size_t at = line.find(",\"seconds\":{");
@@ -106,15 +109,19 @@ TEST(McCommand, AFailedGateExitsThreeNamingItAndStillWrites) {
   fs::remove_all(dir);
 }
 
-// The lines of runs.jsonl now.
-size_t lineCount(const fs::path& file) {
-  const std::string text = readAll(file);
+// The lines of the runs file in `dir` now.
+size_t lineCount(const fs::path& dir) {
+  const std::string text = runsText(dir);
   return static_cast<size_t>(std::count(text.begin(), text.end(), '\n'));
 }
 
-TEST(McCommand, AKilledMcResumesToTheUninterruptedResults) {
-  const fs::path dir = testDir("mc_resume");
+// An MC of single.yaml in `format` killed after 100 runs or more, its runs
+// file then cut mid-write as if the kill had struck there, resumed: the
+// uninterrupted MC's results.
+void killAndResume(const std::string& format) {
+  const fs::path dir = testDir("mc_resume_" + format);
   const fs::path killed = dir / "killed";
+  const fs::path file = killed / (format == "zst" ? "runs.jsonl.zst" : "runs.jsonl");
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
@@ -122,11 +129,12 @@ TEST(McCommand, AKilledMcResumesToTheUninterruptedResults) {
     dup2(null, 1);
     dup2(null, 2);
     execl(PEGASO_BIN, PEGASO_BIN, "mc", kSingle.c_str(), "--world", "model", "--runs", "20000",
-          "--jobs", "2", "--out", killed.c_str(), static_cast<char*>(nullptr));
+          "--jobs", "2", "--out", killed.c_str(), "--runs-format", format.c_str(),
+          static_cast<char*>(nullptr));
     _exit(127);
   }
   int status = 0;
-  while (lineCount(killed / "runs.jsonl") < 100) {
+  while (lineCount(killed) < 100) {
     ASSERT_EQ(waitpid(child, &status, WNOHANG), 0) << "the MC ended before it was killed";
     usleep(2000);
   }
@@ -134,12 +142,20 @@ TEST(McCommand, AKilledMcResumesToTheUninterruptedResults) {
   ASSERT_EQ(waitpid(child, &status, 0), child);
   ASSERT_TRUE(WIFSIGNALED(status)) << "killed mid-run";
   ASSERT_FALSE(fs::exists(killed / "summary.json"));
-  ASSERT_LT(lineCount(killed / "runs.jsonl"), 20000u);
-  // As if the kill had struck in the middle of a line.
-  std::ofstream(killed / "runs.jsonl", std::ios::app) << "{\"run\":";
+  const size_t kept = lineCount(killed);
+  ASSERT_LT(kept, 20000u);
+  // As if the kill had struck in the middle of a line, or of a frame: the
+  // first half of the next frame's bytes.
+  const std::string next = mc::FrameCompressor().frame("{\"run\":20000}\n{\"run\":20001}\n");
+  std::ofstream(file, std::ios::app | std::ios::binary)
+      << (format == "zst" ? next.substr(0, next.size() / 2) : std::string("{\"run\":"));
+  EXPECT_EQ(lineCount(killed), kept) << "the cut-off end is not read";
 
-  expectOk(pegaso(mc(kSingle, killed, "--runs 20000 --jobs 1 --resume")));
-  expectOk(pegaso(mc(kSingle, dir / "whole", "--runs 20000 --jobs 2")));
+  const std::string as = " --runs-format " + format;
+  expectOk(pegaso(mc(kSingle, killed, "--runs 20000 --jobs 1 --resume" + as)));
+  expectOk(pegaso(mc(kSingle, dir / "whole", "--runs 20000 --jobs 2" + as)));
+  EXPECT_EQ(fs::exists(killed / "runs.jsonl"), format == "jsonl");
+  EXPECT_EQ(fs::exists(killed / "runs.jsonl.zst"), format == "zst");
   const auto resumed = runsWithoutSeconds(killed);
   std::set<int64_t> indices;
   for (const std::string& line : resumed)
@@ -152,13 +168,20 @@ TEST(McCommand, AKilledMcResumesToTheUninterruptedResults) {
   fs::remove_all(dir);
 }
 
+TEST(McCommand, AKilledMcResumesToTheUninterruptedResults) { killAndResume("zst"); }
+
+TEST(McCommand, AKilledMcOfPlainLinesResumesToTheUninterruptedResults) { killAndResume("jsonl"); }
+
 TEST(McCommand, ShardsMergeToTheUnshardedMc) {
   const fs::path dir = testDir("mc_shards");
   expectOk(pegaso(mc(kPallet, dir / "all", "--runs 90 --jobs 2")));
   std::string shards;
   for (int k = 1; k <= 3; ++k) {
     const fs::path shard = dir / ("shard" + std::to_string(k));
-    expectOk(pegaso(mc(kPallet, shard, "--runs 90 --shard " + std::to_string(k) + "/3")));
+    // Shard 2's runs are plain lines: merge reads either format.
+    expectOk(pegaso(mc(
+        kPallet, shard,
+        "--runs 90 --shard " + std::to_string(k) + "/3" + (k == 2 ? " --runs-format jsonl" : ""))));
     for (const std::string& line : runsWithoutSeconds(shard))
       EXPECT_EQ(nlohmann::json::parse(line + "}")["run"].get<int>() % 3, k - 1);
     shards = shellQuote(shard.string()) + " " + shards;  // any order
@@ -167,29 +190,56 @@ TEST(McCommand, ShardsMergeToTheUnshardedMc) {
   EXPECT_EQ(runsWithoutSeconds(dir / "merged"), runsWithoutSeconds(dir / "all"));
   EXPECT_EQ(summaryWithoutTiming(dir / "merged"), summaryWithoutTiming(dir / "all"));
   EXPECT_EQ(readAll(dir / "merged" / "mc.json"), readAll(dir / "all" / "mc.json"));
+  EXPECT_TRUE(fs::exists(dir / "merged" / "runs.jsonl.zst"));
+  EXPECT_FALSE(fs::exists(dir / "merged" / "runs.jsonl"));
+  expectOk(
+      pegaso("merge --runs-format jsonl " + shellQuote((dir / "plain").string()) + " " + shards));
+  EXPECT_EQ(readAll(dir / "plain" / "runs.jsonl"), runsText(dir / "merged"));
   // OUT is never overwritten; a missing shard is refused.
   expectInputError(pegaso("merge " + shellQuote((dir / "merged").string()) + " " + shards),
                    "OUT already holds the runs of a Monte Carlo");
   expectInputError(pegaso("merge " + shellQuote((dir / "part").string()) + " " +
                           shellQuote((dir / "shard1").string())),
                    "shard 2/3 is missing");
-  EXPECT_FALSE(fs::exists(dir / "part" / "runs.jsonl"));
+  EXPECT_FALSE(fs::exists(dir / "part" / "runs.jsonl.zst"));
   fs::remove_all(dir);
 }
 
 TEST(McCommand, RefusesToOverwriteOrToResumeAnotherMc) {
   const fs::path dir = testDir("mc_refuse");
   expectOk(pegaso(mc(kSingle, dir, "--runs 5")));
-  const std::string runs = readAll(dir / "runs.jsonl");
+  const std::string runs = readAll(dir / "runs.jsonl.zst");
   expectInputError(pegaso(mc(kSingle, dir, "--runs 5")),
                    "already holds the runs of a Monte Carlo; continue it with --resume");
   expectInputError(pegaso(mc(kSingle, dir, "--runs 5 --seed 8 --resume")),
                    "holds another Monte Carlo (seed 1, not 8 as asked)");
   expectInputError(pegaso(mc(kPallet, dir, "--runs 5 --resume")), "holds another Monte Carlo");
-  EXPECT_EQ(readAll(dir / "runs.jsonl"), runs);
+  expectInputError(pegaso(mc(kSingle, dir, "--runs 5 --resume --runs-format jsonl")),
+                   "runs.jsonl.zst: the folder's runs are in the other format; resume with "
+                   "--runs-format zst");
+  EXPECT_EQ(readAll(dir / "runs.jsonl.zst"), runs);
   expectOk(pegaso(mc(kSingle, dir, "--runs 5 --resume")));  // complete: nothing to run
-  EXPECT_EQ(readAll(dir / "runs.jsonl"), runs);
+  EXPECT_EQ(readAll(dir / "runs.jsonl.zst"), runs);
+  EXPECT_FALSE(fs::exists(dir / "runs.jsonl"));
   EXPECT_TRUE(fs::exists(dir / "summary.json"));
+  fs::remove_all(dir);
+}
+
+TEST(McCommand, ADamagedRunsFileIsOneLineNamingItAndChangesNothing) {
+  const fs::path dir = testDir("mc_damaged");
+  expectOk(pegaso(mc(kSingle, dir, "--runs 5")));
+  std::string bytes = readAll(dir / "runs.jsonl.zst");
+  bytes[bytes.size() / 2] ^= 0x5a;
+  std::ofstream(dir / "runs.jsonl.zst", std::ios::binary) << bytes;
+  const std::string file = (dir / "runs.jsonl.zst").string();
+  expectInputError(pegaso(mc(kSingle, dir, "--runs 5 --resume")), file + ": frame 1 (byte 0): ");
+  expectInputError(pegaso(mc(kSingle, dir, "--runs 5 --resume")), "; the file is damaged");
+  expectInputError(
+      pegaso("merge " + shellQuote((dir / "merged").string()) + " " + shellQuote(dir.string())),
+      file + ": frame 1 (byte 0): ");
+  EXPECT_EQ(readAll(dir / "runs.jsonl.zst"), bytes);
+  EXPECT_TRUE(fs::exists(dir / "summary.json")) << "the folder is as it was";
+  EXPECT_FALSE(fs::exists(dir / "merged" / "runs.jsonl.zst"));
   fs::remove_all(dir);
 }
 

@@ -1,6 +1,6 @@
 // report.html of `pegaso mc` and `pegaso merge` as a user meets it: written
 // beside summary.json, with gnuplot's temporary files gone; without gnuplot,
-// or with one that fails, runs.jsonl and summary.json are whole, no page is
+// or with one that fails, the runs and summary.json are whole, no page is
 // left (not even an older one), and one line on stderr says why, exit 1 (3
 // when a gate failed as well).
 #include <gmock/gmock.h>
@@ -85,12 +85,12 @@ TEST(McPage, WithoutGnuplotTheResultsStayAndOneLineSaysWhy) {
   EXPECT_EQ(r.code, 1);
   EXPECT_THAT(r.err, StartsWith("pegaso: error: " + (dir / "without" / "report.html").string() +
                                 " not written: gnuplot was not found on PATH"));
-  EXPECT_THAT(r.err, EndsWith("; runs.jsonl and summary.json are complete\n"));
+  EXPECT_THAT(r.err, EndsWith("; the runs and summary.json are complete\n"));
   EXPECT_EQ(lines(r.err), 1u) << r.err;
   EXPECT_THAT(r.out, HasSubstr("history accuracy "));
   EXPECT_THAT(r.out, Not(HasSubstr("the page")));
   EXPECT_FALSE(fs::exists(dir / "without" / "report.html"));
-  EXPECT_EQ(lines(readAll(dir / "without" / "runs.jsonl")), 20u);
+  EXPECT_EQ(lines(runsText(dir / "without")), 20u);
   EXPECT_EQ(withoutTiming(dir / "without" / "summary.json"),
             withoutTiming(dir / "with" / "summary.json"));
   // A failed gate says so first, and decides the exit code.
@@ -120,7 +120,7 @@ TEST(McPage, AGnuplotThatFailsIsNamedWithWhatItSaid) {
               HasSubstr(" not written: " + (failing / "gnuplot").string() +
                         " exited with status 4: \"plots.gp\" line 3: undefined variable: x;"));
   EXPECT_EQ(lines(r.err), 1u) << r.err;
-  EXPECT_EQ(lines(readAll(dir / "a" / "runs.jsonl")), 20u);
+  EXPECT_EQ(lines(runsText(dir / "a")), 20u);
   EXPECT_TRUE(fs::exists(dir / "a" / "summary.json"));
   EXPECT_TRUE(emptyFolder(dir / "tmp")) << "its files are removed all the same";
   const fs::path silent = fakeGnuplot(dir / "silent", "exit 0\n");

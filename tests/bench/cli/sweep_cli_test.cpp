@@ -41,7 +41,7 @@ size_t lines(const std::string& text) {
 // A mode's row agrees with its MC's summary.json and its counts add up.
 void expectModeRow(const fs::path& dir, const Json& row) {
   const Json s = Json::parse(readAll(dir / "summary.json"));
-  EXPECT_EQ(lines(readAll(dir / "runs.jsonl")), static_cast<size_t>(kRuns));
+  EXPECT_EQ(lines(runsText(dir)), static_cast<size_t>(kRuns));
   EXPECT_EQ(row["runs"], kRuns);
   EXPECT_EQ(row["goal_rate"]["n"], kRuns);
   EXPECT_GT(row["tasks"].get<int64_t>(), 0);

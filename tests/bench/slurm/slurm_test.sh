@@ -4,13 +4,13 @@
 # slurm.conf, free ports, everything in one temporary folder) runs
 # bench/slurm/submit.sh: a job array of 3 shards of an MC of
 # scenarios/express_pallet.yaml in the model world, then the merge job after
-# it. The merged mc.json is the unsharded MC's, and its runs.jsonl and
-# summary.json are too once timing is dropped (each line's `seconds`, the
+# it. The merged mc.json is the unsharded MC's, and its runs.jsonl.zst
+# (decoded) and summary.json are too once timing is dropped (each line's `seconds`, the
 # summary's `timing`: docs/scenario-format.md, "Outputs of mc and merge").
 # A shard that fails cancels the merge, and submit.sh --wait fails.
 # Every daemon is stopped by its PID and the folder removed on exit, failure
-# included. bench/quickstart.sh test installs slurm-wlm and munge: a missing
-# binary fails the test.
+# included. bench/quickstart.sh test installs slurm-wlm, munge and
+# python3-zstandard (read by Debian's python3): a missing one fails the test.
 #
 # Usage: tests/bench/slurm/slurm_test.sh PEGASO SOURCE_DIR
 set -euo pipefail
@@ -30,6 +30,8 @@ for tool in munged munge unmunge slurmctld slurmd sbatch squeue sinfo scontrol s
   command -v "$tool" >/dev/null ||
     fail "$tool not found: bench/quickstart.sh test installs slurm-wlm, munge and python3"
 done
+/usr/bin/python3 -c 'import zstandard' 2>/dev/null ||
+  fail "/usr/bin/python3 cannot import zstandard: bench/quickstart.sh test installs python3-zstandard"
 # The private cluster only: nothing of a Slurm job this test might run inside.
 while IFS= read -r name; do unset "$name"; done < <(compgen -e | grep -E '^(SLURM|SBATCH)_' || true)
 
@@ -166,27 +168,30 @@ start_slurm() {
 node_idle() { [ "$(sinfo -h -n localhost -o %T)" = idle ]; }
 
 # The MC's files in $1 and $2 agree: mc.json byte for byte; each line of
-# runs.jsonl byte for byte before its last key, `seconds`; summary.json but
-# for its last key, `timing`.
+# runs.jsonl.zst, decoded, byte for byte before its last key, `seconds`;
+# summary.json but for its last key, `timing`.
 compare() {
-  python3 - "$1" "$2" "$runs" <<'EOF'
-import json, sys
+  /usr/bin/python3 - "$1" "$2" "$runs" <<'EOF'
+import json, sys, zstandard
 a, b, runs = sys.argv[1], sys.argv[2], int(sys.argv[3])
 def read(path):
     with open(path) as f:
         return f.read()
+def decoded(path):
+    with open(path, "rb") as f:
+        return zstandard.ZstdDecompressor().stream_reader(f, read_across_frames=True).read().decode()
 def untimed_lines(folder):
-    lines = read(folder + "/runs.jsonl").splitlines()
+    lines = decoded(folder + "/runs.jsonl.zst").splitlines()
     out = []
     for n, line in enumerate(lines):
         rec = json.loads(line)
-        assert list(rec)[-1] == "seconds", "%s/runs.jsonl:%d: last key %s" % (folder, n + 1, list(rec)[-1])
-        assert rec["run"] == n, "%s/runs.jsonl:%d: run %s" % (folder, n + 1, rec["run"])
+        assert list(rec)[-1] == "seconds", "%s/runs.jsonl.zst:%d: last key %s" % (folder, n + 1, list(rec)[-1])
+        assert rec["run"] == n, "%s/runs.jsonl.zst:%d: run %s" % (folder, n + 1, rec["run"])
         head = line[:line.rindex(',"seconds":')]
         del rec["seconds"]
-        assert json.loads(head + "}") == rec, "%s/runs.jsonl:%d: seconds cut badly" % (folder, n + 1)
+        assert json.loads(head + "}") == rec, "%s/runs.jsonl.zst:%d: seconds cut badly" % (folder, n + 1)
         out.append(head)
-    assert len(out) == runs, "%s/runs.jsonl: %d runs, not %d" % (folder, len(out), runs)
+    assert len(out) == runs, "%s/runs.jsonl.zst: %d runs, not %d" % (folder, len(out), runs)
     return out
 def untimed_summary(folder):
     s = json.loads(read(folder + "/summary.json"))
@@ -196,7 +201,7 @@ def untimed_summary(folder):
 assert read(a + "/mc.json") == read(b + "/mc.json"), "mc.json differs"
 la, lb = untimed_lines(a), untimed_lines(b)
 differ = [i for i in range(runs) if la[i] != lb[i]]
-assert not differ, "runs.jsonl: %d lines differ, the first run %d" % (len(differ), differ[0])
+assert not differ, "runs.jsonl.zst: %d lines differ, the first run %d" % (len(differ), differ[0])
 assert untimed_summary(a) == untimed_summary(b), "summary.json differs (timing aside)"
 print("slurm_test: %d runs, summary and mc.json agree" % runs)
 EOF
