@@ -23,10 +23,10 @@ packages=(g++ cmake make pkg-config libmujoco-dev libosmesa6-dev libopencv-dev l
   libavcodec-dev libavformat-dev libswscale-dev libzstd-dev gnuplot-nox)
 # report.html's test opens the page in headless Chromium and reads it with python3;
 # bench/slurm's test starts a private Slurm cluster (slurm-wlm, munge); the JUnit
-# reports' tests validate them with xmllint (libxml2-utils); bench/slurm's test reads
-# runs.jsonl.zst in Debian's python3 (python3-zstandard).
+# reports' tests validate them with xmllint (libxml2-utils); runs.jsonl.zst's
+# tests read it with pandas in Debian's python3 (python3-pandas, python3-zstandard).
 [ "$mode" = test ] && packages+=(libgtest-dev libgmock-dev libbenchmark-dev chromium python3
-  slurm-wlm munge libxml2-utils python3-zstandard)
+  slurm-wlm munge libxml2-utils python3-pandas python3-zstandard)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -57,6 +57,13 @@ if(TARGET pegaso)
            COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/report/mc_report_browser_test.py
                    $<TARGET_FILE:pegaso> ${PROJECT_SOURCE_DIR})
   set_tests_properties(mc_report_browser PROPERTIES LABELS "bench;browser" TIMEOUT 900)
+  # runs.jsonl.zst of a model-world `pegaso mc` read by pandas, in Debian's
+  # python3 (bench/quickstart.sh test installs python3-pandas and
+  # python3-zstandard for it, not for another python3 on PATH).
+  add_test(NAME runs_pandas
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/mc/runs_pandas_test.py
+                   $<TARGET_FILE:pegaso> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(runs_pandas PROPERTIES LABELS "bench;cli;pandas" TIMEOUT 300)
   # bench/slurm on a private single-node Slurm cluster started in a temporary
   # folder (bench/quickstart.sh test installs slurm-wlm and munge).
   add_test(NAME slurm
