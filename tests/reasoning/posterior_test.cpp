@@ -63,16 +63,22 @@ TEST(Posterior, MatchesTheLeafOracleAndPrunesOnlyWhatItRecords) {
     // What is kept is each state's posterior rescaled, most probable first.
     for (size_t i = 0; i < worlds.size(); ++i) {
       ASSERT_NEAR(worlds[i].second, want.at(worlds[i].first) / kept, 1e-9) << "case " << c;
-      if (i > 1) ASSERT_GE(worlds[i - 1].second, worlds[i].second) << "case " << c;
+      if (i > 1) {
+        ASSERT_GE(worlds[i - 1].second, worlds[i].second) << "case " << c;
+      }
     }
     // The most probable state leads, the explained one when it ties.
     double top = 0;
     for (const auto& [s, p] : want) top = std::max(top, p);
     ASSERT_GE(want.at(worlds.front().first), top * (1 - 1e-9)) << "case " << c;
-    if (want.at(g.state) >= top * (1 - 1e-9)) ASSERT_EQ(worlds.front().first, g.state);
+    if (want.at(g.state) >= top * (1 - 1e-9)) {
+      ASSERT_EQ(worlds.front().first, g.state);
+    }
     ASSERT_NEAR(g.posterior_dropped, 1 - kept, 1e-9) << "case " << c;
     const bool capped = want.size() > static_cast<size_t>(kMaxBeliefStates);
-    if (!capped) ASSERT_LE(g.posterior_dropped, kBeliefNegligible + 1e-12) << "case " << c;
+    if (!capped) {
+      ASSERT_LE(g.posterior_dropped, kBeliefNegligible + 1e-12) << "case " << c;
+    }
     several += worlds.size() > 1;
     pruned += worlds.size() < want.size();
   }
