@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <random>
 #include <set>
 #include <string>
@@ -46,8 +47,13 @@ struct Loop {
         goal(golog::Goal::fromScenario(d, s)),
         model(FailureModel::fromSpec(d, s.model)),
         settings(golog::TaskChoiceSettings::fromSpec(s.controller)) {}
-  golog::TaskChoice fresh(const State& x) const {
-    return chooseTask(lib, goal, model, Belief::known(x), settings);
+  // chooseTask's choice in x, computed once per state (it is a pure
+  // function of the state: the memo's answers are compared with it).
+  const golog::TaskChoice& fresh(const State& x) const {
+    auto it = computed.find(x);
+    if (it == computed.end())
+      it = computed.emplace(x, chooseTask(lib, goal, model, Belief::known(x), settings)).first;
+    return it->second;
   }
   // States the closed loop meets: from the initial state, a random
   // instance's trace with outcomes sampled from the model, task after task,
@@ -60,7 +66,7 @@ struct Loop {
       State x = State::initial(d, s);
       for (int task = 0; task < 8; ++task) {
         out.push_back(x);
-        const golog::TaskChoice c = fresh(x);
+        const golog::TaskChoice& c = fresh(x);
         if (c.instances.empty()) break;
         const golog::TaskInstance& i = c.instances[rng() % c.instances.size()];
         for (const Action& a : i.trace) applyOutcome(d, x, a, injector.sample(x, a));
@@ -76,6 +82,7 @@ struct Loop {
   golog::Goal goal;
   FailureModel model;
   golog::TaskChoiceSettings settings;
+  mutable std::map<State, golog::TaskChoice> computed;
 };
 
 // The different choices among states: each instance's task, trace and EP.
