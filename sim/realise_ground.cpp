@@ -97,6 +97,7 @@ std::optional<std::array<double, 2>> freeGroundSpot(const Places& places, double
 }
 
 void teleportPayload(World& w, int x, const Vec3& centre, double yaw) {
+  w.wakeAll();
   const mjModel* m = w.model();
   mjData* d = w.data();
   const int joint = m->body_jntadr[w.index().payload_body[x]];

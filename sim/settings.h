@@ -11,6 +11,9 @@ namespace pegaso::sim {
 struct SimSpec {
   double timestep = 0.002;
   std::array<double, 3> gravity{0, 0, -9.81};
+  // Resting payloads sleep (sim/sleep.h); false steps every payload always,
+  // bit for bit as before sleeping existed.
+  bool sleep = true;
   bool operator==(const SimSpec&) const = default;
 };
 

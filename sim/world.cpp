@@ -27,6 +27,7 @@ World::World(const Scenario& s, const SimSpec& sim, const RenderSpec& render, ui
   mj_forward(model_.get(), data_.get());
   index_.places.home_ee = eePosition();
   for (int j = 0; j < kArmJoints; ++j) bias_[j] = data_->qfrc_bias[index_.arm_dof[j]];
+  if (sim.sleep) sleeper_ = std::make_unique<Sleeper>(model_.get(), index_);
 }
 
 void World::advance(int n) {
@@ -38,7 +39,9 @@ void World::advance(int n) {
   // between, does not change physics.
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < kArmJoints; ++j) d->qfrc_applied[index_.arm_dof[j]] = bias_[j];
+    if (sleeper_) sleeper_->beforeStep(m, d);
     mj_step(m, d);
+    if (sleeper_) sleeper_->afterStep(m, d, held());
     for (int j = 0; j < kArmJoints; ++j) bias_[j] = d->qfrc_bias[index_.arm_dof[j]];
     addHeldLoad();
     ++steps_;
@@ -147,6 +150,7 @@ void World::teleportArm(const std::array<double, kArmJoints>& q) {
 void World::engageGrasp(int x) {
   releaseGrasp();
   mjModel* m = model_.get();
+  if (sleeper_) sleeper_->wakePayload(m, x);
   const mjData* d = data_.get();
   const int g = index_.gripper_body, p = index_.payload_body.at(x), eq = index_.grasp_eq[x];
   // eq_data of a weld: anchor (3), then the pose of body2 in body1's frame
@@ -202,6 +206,15 @@ Vec3 World::preGraspPosition(PlaceId y) const {
   throw std::invalid_argument("preGraspPosition: not a payload, landmark or l0");
 }
 
-State World::trueState() const { return readState(model_.get(), data_.get(), index_, domain_); }
+State World::trueState() const {
+  if (!sleeper_ || sleeper_->asleepCount() == 0)
+    return readState(model_.get(), data_.get(), index_, domain_);
+  // The contacts as if nothing slept; the next step computes its own again.
+  sleeper_->asleepCollide(model_.get(), true);
+  mj_collision(model_.get(), data_.get());
+  State s = readState(model_.get(), data_.get(), index_, domain_);
+  sleeper_->asleepCollide(model_.get(), false);
+  return s;
+}
 
 }  // namespace pegaso::sim

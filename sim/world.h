@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "sim/model_query.h"
 #include "sim/mujoco_handles.h"
 #include "sim/settings.h"
+#include "sim/sleep.h"
 #include "sim/truth.h"
 
 namespace pegaso::sim {
@@ -108,7 +110,17 @@ class World {
   // payload or the surface of a landmark, or the home tip for l0.
   Vec3 preGraspPosition(PlaceId y) const;
 
-  // The true state, from physics (sim/truth.h), in names or in ids.
+  // The sleeping payloads (sim/sleep.h); null when the scenario's sim
+  // block turns sleep off.
+  const Sleeper* sleeper() const { return sleeper_.get(); }
+  // Wakes every sleeping payload: before a payload's qpos or qvel is written
+  // by hand (a sleeping payload's are put back after every step).
+  void wakeAll() {
+    if (sleeper_) sleeper_->wakeAll(model_.get());
+  }
+
+  // The true state, from physics (sim/truth.h), in names or in ids. The
+  // contacts of sleeping payloads are read as if they were awake.
   State trueState() const;
   Towers trueTowers() const { return trueState().toTowers(domain_); }
 
@@ -130,6 +142,7 @@ class World {
   std::vector<mjtNum> scratch_;            // for step()
   std::vector<mjtNum> jacobian_;           // for heldJacobians()
   std::function<void(World&)> watcher_;
+  std::unique_ptr<Sleeper> sleeper_;
   long steps_ = 0;
 };
 

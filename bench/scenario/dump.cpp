@@ -147,6 +147,7 @@ void settings(YAML::Emitter& out, const ScenarioFile& s) {
   out << YAML::Key << "timestep" << YAML::Value << Num{s.sim.timestep};
   out << YAML::Key << "gravity" << YAML::Value;
   numbers(out, s.sim.gravity, 3);
+  out << YAML::Key << "sleep" << YAML::Value << (s.sim.sleep ? "true" : "false");
   out << YAML::EndMap;
 }
 

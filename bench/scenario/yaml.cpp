@@ -399,7 +399,7 @@ class Parser {
   }
 
   void sim(const Field& f) {
-    auto e = f.entries({"timestep", "gravity"}, {});
+    auto e = f.entries({"timestep", "gravity", "sleep"}, {});
     if (auto* t = find(e, "timestep"))
       s_.sim.timestep = within(*t, t->positive(), kMinTimestep, kMaxTimestep, " s",
                                "where the arm and its contacts are stable");
@@ -411,6 +411,7 @@ class Parser {
         g->fail("magnitude " + significant(magnitude, 6) + " m/s^2 is above " +
                 significant(kMaxGravity, 6) + " m/s^2 (what the arm holds against)");
     }
+    if (auto* z = find(e, "sleep")) s_.sim.sleep = z->oneOf({"true", "false"}) == "true";
   }
 
   ScenarioFile s_;

@@ -17,6 +17,7 @@ State initialState(const Scenario& s) {
 
 // Puts payload x upright at `centre`, at rest, and lets the world settle.
 void placePayload(World& w, int x, const Vec3& centre) {
+  w.wakeAll();  // a payload moved by hand is woken first (sim/sleep.h)
   const mjModel* m = w.model();
   mjData* d = w.data();
   const int joint = m->body_jntadr[w.index().payload_body[x]];

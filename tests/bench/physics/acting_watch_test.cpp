@@ -28,6 +28,7 @@ class WatchTest : public ::testing::Test {
   // then realises a successful goTo(p3), which names no payload that may move.
   ActionReport pushDuringGoTo(const char* name, double speed) {
     const mjModel* m = w_.model();
+    w_.wakeAll();  // a payload set moving by hand is woken first (sim/sleep.h)
     w_.data()->qvel[m->jnt_dofadr[m->body_jntadr[w_.index().payload_body[id(w_, name)]]]] = speed;
     return actor_.realise(act(w_, "goTo(p3)"), Outcome{true, false, {}, 1.0});
   }
