@@ -5,8 +5,8 @@
 // the margin, sleeps: its geoms leave collision (in the world's own model,
 // conaffinity 0 and contype kAsleepType, a bit no geom's conaffinity has:
 // what the compiled model makes collide still reads so, for the planner)
-// and its poses are held exactly, its velocities at 0. The whole island wakes before a step that has an awake
-// geom (the arm's, an awake payload's) within the margin of it.
+// and its poses are held exactly, its velocities at 0. The whole island wakes before a step that
+// has an awake geom (the arm's, an awake payload's) within the margin of it.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -51,9 +51,9 @@ class Sleeper {
   struct Payload {
     int geom, qadr, dadr;
     int contype, conaffinity;
-    int island = -1;  // -1: awake; else the island's root payload
-    int still = 0;    // consecutive steps under the thresholds
-    std::array<mjtNum, 7> q{};       // where it sleeps
+    int island = -1;                   // -1: awake; else the island's root payload
+    int still = 0;                     // consecutive steps under the thresholds
+    std::array<mjtNum, 7> q{};         // where it sleeps
     std::array<mjtNum, 3> lo{}, hi{};  // its bounding sphere's box, the margin added
   };
   struct Box {
@@ -67,7 +67,7 @@ class Sleeper {
   void wake(mjModel* m, int island);
 
   std::vector<Payload> payloads_;
-  std::vector<int> movers_;  // the arm's colliding geoms: movable, no payload's
+  std::vector<int> movers_;   // the arm's colliding geoms: movable, no payload's
   std::vector<Box> islands_;  // by island (its root payload): its members' boxes' box
   int asleep_ = 0;
   long sleeps_ = 0, wakes_ = 0;

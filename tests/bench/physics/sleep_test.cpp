@@ -62,9 +62,10 @@ struct SleepWatch {
     // each step, must not be jumped over.
     if (last.size() == static_cast<size_t>(3 * m->ngeom))
       for (int g : movable)
-        largest_step = std::max(largest_step, std::hypot(d->geom_xpos[3 * g] - last[3 * g],
-                                                         d->geom_xpos[3 * g + 1] - last[3 * g + 1],
-                                                         d->geom_xpos[3 * g + 2] - last[3 * g + 2]));
+        largest_step =
+            std::max(largest_step, std::hypot(d->geom_xpos[3 * g] - last[3 * g],
+                                              d->geom_xpos[3 * g + 1] - last[3 * g + 1],
+                                              d->geom_xpos[3 * g + 2] - last[3 * g + 2]));
     last.assign(d->geom_xpos, d->geom_xpos + 3 * m->ngeom);
     const sim::Sleeper& sl = *w.sleeper();
     for (int x = 0; x < w.domain().numPayloads(); ++x) {
@@ -169,8 +170,7 @@ TEST(Sleep, APayloadPutOnASleepingTowerWakesItFirst) {
             (std::vector<std::string>{"p1", "p2", "p3", "p6"}));
   // l2's tower woke for the grasp, l1's before p6 came down on it.
   EXPECT_GE(on.wakes, 2);
-  for (int x = 0; x < d.numPayloads(); ++x)
-    expectClose(on.poses[x], off.poses[x], d.name(x));
+  for (int x = 0; x < d.numPayloads(); ++x) expectClose(on.poses[x], off.poses[x], d.name(x));
 }
 
 TEST(Sleep, TheArmWorkingBesideSleepingTowersLeavesThemStanding) {
@@ -180,8 +180,7 @@ TEST(Sleep, TheArmWorkingBesideSleepingTowersLeavesThemStanding) {
   const Domain d = Domain::fromScenario(expressPallet(true));
   EXPECT_EQ(on.state.toString(d), off.state.toString(d));
   EXPECT_EQ(towerOn(on.state.toTowers(d), "l2"), (std::vector<std::string>{"p4", "p5", "p6"}));
-  for (int x = 0; x < d.numPayloads(); ++x)
-    expectClose(on.poses[x], off.poses[x], d.name(x));
+  for (int x = 0; x < d.numPayloads(); ++x) expectClose(on.poses[x], off.poses[x], d.name(x));
 }
 
 TEST(Sleep, AKnockedTowerWakesBeforeTheArmReachesIt) {
