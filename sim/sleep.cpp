@@ -5,19 +5,17 @@
 #include <numeric>
 #include <stdexcept>
 
-#include "reasoning/state.h"
-
 namespace pegaso::sim {
 namespace {
 
 mjtNum norm3(const mjtNum* v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
 // Whether the sphere of `r` around `c` comes within the box [lo, hi].
-bool sphereNearBox(const mjtNum* c, mjtNum r, const std::array<mjtNum, 3>& lo,
-                   const std::array<mjtNum, 3>& hi) {
+template <class Box>
+bool sphereNearBox(const mjtNum* c, mjtNum r, const Box& b) {
   mjtNum sq = 0;
   for (int k = 0; k < 3; ++k) {
-    const mjtNum e = std::max({lo[k] - c[k], mjtNum(0), c[k] - hi[k]});
+    const mjtNum e = std::max({b.lo[k] - c[k], mjtNum(0), c[k] - b.hi[k]});
     sq += e * e;
   }
   return sq <= r * r;
@@ -51,19 +49,29 @@ Sleeper::Sleeper(const mjModel* m, const ModelIndex& ix) {
   islands_.resize(payloads_.size());
 }
 
-void Sleeper::boxOf(const mjData* d, Payload& p, const mjModel* m) {
+void Sleeper::boxOf(const mjModel* m, const mjData* d, Payload& p) {
   const mjtNum* c = d->geom_xpos + 3 * p.geom;
   const mjtNum r = m->geom_rbound[p.geom] + kWakeMargin;
-  for (int k = 0; k < 3; ++k) p.lo[k] = c[k] - r, p.hi[k] = c[k] + r;
+  for (int k = 0; k < 3; ++k) p.box.lo[k] = c[k] - r, p.box.hi[k] = c[k] + r;
+}
+
+void Sleeper::collide(mjModel* m, const Payload& p, bool on) {
+  m->geom_contype[p.geom] = on ? p.contype : kAsleepType;
+  m->geom_conaffinity[p.geom] = on ? p.conaffinity : 0;
+}
+
+void Sleeper::hold(mjData* d, const Payload& p) {
+  std::copy(p.q.begin(), p.q.end(), d->qpos + p.qadr);
+  std::fill_n(d->qvel + p.dadr, 6, 0.0);
+  std::fill_n(d->qacc_warmstart + p.dadr, 6, 0.0);
 }
 
 bool Sleeper::nearAsleep(const mjModel* m, const mjData* d, int geom, const Payload& p) const {
-  return sphereNearBox(d->geom_xpos + 3 * geom, m->geom_rbound[geom], p.lo, p.hi);
+  return sphereNearBox(d->geom_xpos + 3 * geom, m->geom_rbound[geom], p.box);
 }
 
 bool Sleeper::nearIsland(const mjModel* m, const mjData* d, int geom, int island) const {
-  const Box& b = islands_[island];
-  if (!sphereNearBox(d->geom_xpos + 3 * geom, m->geom_rbound[geom], b.lo, b.hi)) return false;
+  if (!sphereNearBox(d->geom_xpos + 3 * geom, m->geom_rbound[geom], islands_[island])) return false;
   for (const Payload& p : payloads_)
     if (p.island == island && nearAsleep(m, d, geom, p)) return true;
   return false;
@@ -87,9 +95,7 @@ void Sleeper::afterStep(mjModel* m, mjData* d, int held) {
   for (size_t x = 0; x < payloads_.size(); ++x) {
     Payload& p = payloads_[x];
     if (p.island >= 0) {
-      std::copy(p.q.begin(), p.q.end(), d->qpos + p.qadr);
-      std::fill_n(d->qvel + p.dadr, 6, 0.0);
-      std::fill_n(d->qacc_warmstart + p.dadr, 6, 0.0);
+      hold(d, p);
       continue;
     }
     const bool resting = static_cast<int>(x) != held && norm3(d->qvel + p.dadr) < kSleepSpeed &&
@@ -105,7 +111,7 @@ void Sleeper::sleepRested(mjModel* m, mjData* d) {
   // comes within the other's box (the relation the wake test uses).
   const size_t n = payloads_.size();
   for (Payload& p : payloads_)
-    if (p.island < 0) boxOf(d, p, m);
+    if (p.island < 0) boxOf(m, d, p);
   std::vector<size_t> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
   for (size_t a = 0; a < n; ++a)
@@ -133,12 +139,10 @@ void Sleeper::sleepRested(mjModel* m, mjData* d) {
       if (p.island >= 0 || find(parent, a) != root) continue;
       p.island = island;
       std::copy_n(d->qpos + p.qadr, 7, p.q.begin());
-      std::fill_n(d->qvel + p.dadr, 6, 0.0);
-      std::fill_n(d->qacc_warmstart + p.dadr, 6, 0.0);
-      m->geom_contype[p.geom] = kAsleepType;
-      m->geom_conaffinity[p.geom] = 0;
+      hold(d, p);
+      collide(m, p, false);
       for (int k = 0; k < 3; ++k)
-        box.lo[k] = std::min(box.lo[k], p.lo[k]), box.hi[k] = std::max(box.hi[k], p.hi[k]);
+        box.lo[k] = std::min(box.lo[k], p.box.lo[k]), box.hi[k] = std::max(box.hi[k], p.box.hi[k]);
       ++asleep_;
     }
     ++sleeps_;
@@ -150,8 +154,7 @@ void Sleeper::wake(mjModel* m, int island) {
     if (p.island != island) continue;
     p.island = -1;
     p.still = 0;
-    m->geom_contype[p.geom] = p.contype;
-    m->geom_conaffinity[p.geom] = p.conaffinity;
+    collide(m, p, true);
     --asleep_;
   }
   ++wakes_;
@@ -167,11 +170,8 @@ void Sleeper::wakePayload(mjModel* m, int x) {
 }
 
 void Sleeper::asleepCollide(mjModel* m, bool on) const {
-  for (const Payload& p : payloads_) {
-    if (p.island < 0) continue;
-    m->geom_contype[p.geom] = on ? p.contype : kAsleepType;
-    m->geom_conaffinity[p.geom] = on ? p.conaffinity : 0;
-  }
+  for (const Payload& p : payloads_)
+    if (p.island >= 0) collide(m, p, on);
 }
 
 }  // namespace pegaso::sim

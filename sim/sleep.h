@@ -5,8 +5,9 @@
 // the margin, sleeps: its geoms leave collision (in the world's own model,
 // conaffinity 0 and contype kAsleepType, a bit no geom's conaffinity has:
 // what the compiled model makes collide still reads so, for the planner)
-// and its poses are held exactly, its velocities at 0. The whole island wakes before a step that
-// has an awake geom (the arm's, an awake payload's) within the margin of it.
+// and its poses are held exactly, its velocities at 0. The whole island
+// wakes before a step that has an awake geom (the arm's, an awake
+// payload's) within the margin of it.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -48,18 +49,22 @@ class Sleeper {
   long wakes() const { return wakes_; }
 
  private:
-  struct Payload {
-    int geom, qadr, dadr;
-    int contype, conaffinity;
-    int island = -1;                   // -1: awake; else the island's root payload
-    int still = 0;                     // consecutive steps under the thresholds
-    std::array<mjtNum, 7> q{};         // where it sleeps
-    std::array<mjtNum, 3> lo{}, hi{};  // its bounding sphere's box, the margin added
-  };
   struct Box {
     std::array<mjtNum, 3> lo{}, hi{};
   };
-  static void boxOf(const mjData* d, Payload& p, const mjModel* m);
+  struct Payload {
+    int geom, qadr, dadr;
+    int contype, conaffinity;
+    int island = -1;            // -1: awake; else the island's root payload
+    int still = 0;              // consecutive steps under the thresholds
+    std::array<mjtNum, 7> q{};  // where it sleeps
+    Box box;                    // its bounding sphere's box, the margin added
+  };
+  static void boxOf(const mjModel* m, const mjData* d, Payload& p);
+  // Its geom's collision as compiled (on) or as asleep (off).
+  static void collide(mjModel* m, const Payload& p, bool on);
+  // Back where it sleeps, at rest, with no warm start.
+  static void hold(mjData* d, const Payload& p);
   bool nearAsleep(const mjModel* m, const mjData* d, int geom, const Payload& p) const;
   // Whether `geom` comes within the box of a member of `island`.
   bool nearIsland(const mjModel* m, const mjData* d, int geom, int island) const;
