@@ -50,33 +50,53 @@ for f in "${fuzzers[@]}"; do
   for r in tests/fuzz/regressions/"$f".*; do [ -e "$r" ] && inputs+=("$r"); done
   log=$build/$f.once.log
   if ! "$build/tests/fuzz/$f" "${flags[@]}" "${inputs[@]}" >"$log" 2>&1; then
-    bad=$(grep -o "Running: .*" "$log" | tail -1 | cut -d' ' -f2-)
+    bad=$(grep -o "Running: .*" "$log" | tail -1 | cut -d' ' -f2- || true)
     echo "fuzz: $f FAILED on ${bad:-an input}; reproduce: $build/tests/fuzz/$f $bad" >&2
     grep -m1 -E "ERROR|runtime error|fuzz: |terminate" "$log" >&2 || tail -5 "$log" >&2
     failed=1
   fi
 done
 
-# Fuzzing: a fresh working corpus, seeded, for each harness.
-for f in "${fuzzers[@]}"; do
-  corpus=$build/corpus/$f artifacts=$build/artifacts/$f/
+# Fuzzing: a fresh working corpus, seeded, for each harness. fuzz_one NAME
+# fuzzes one for the budget and writes what it found to $build/NAME.report
+# (its summary line) and $build/NAME.errors (how to reproduce a failure).
+fuzz_one() {
+  local f=$1 corpus=$build/corpus/$1 artifacts=$build/artifacts/$1/ log=$build/$1.log
+  local status runs rate
   rm -rf "$corpus" "$artifacts"
   mkdir -p "$corpus" "$artifacts"
-  log=$build/$f.log
   if "$build/tests/fuzz/$f" "${flags[@]}" -max_len="${max_len[$f]}" -max_total_time="$seconds" \
     -print_final_stats=1 -artifact_prefix="$artifacts" "$corpus" "$build/seeds/$f" >"$log" 2>&1; then
     status=ok
   else
-    status=FAILED failed=1
+    status=FAILED
   fi
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log")
-  echo "fuzz: $f $status: ${runs:-?} executions, ${rate:-?} per second (log $log)"
-  if [ $status = FAILED ]; then
-    grep -m1 -E "ERROR|runtime error|fuzz: |terminate" "$log" >&2 || tail -5 "$log" >&2
+  echo "fuzz: $f $status: ${runs:-?} executions, ${rate:-?} per second (log $log)" >"$build/$f.report"
+  : >"$build/$f.errors"
+  [ $status = ok ] && return 0
+  {
+    grep -m1 -E "ERROR|runtime error|fuzz: |terminate" "$log" || tail -5 "$log"
     for a in "$artifacts"*; do
-      [ -e "$a" ] && echo "fuzz: reproduce: $build/tests/fuzz/$f $a" >&2
+      [ -e "$a" ] && echo "fuzz: reproduce: $build/tests/fuzz/$f $a"
     done
-  fi
+  } >"$build/$f.errors"
+  return 1
+}
+
+# One harness a core at a time, each for its whole budget; reported in order.
+cores=$(nproc)
+for ((i = 0; i < ${#fuzzers[@]}; i += cores)); do
+  pids=()
+  for f in "${fuzzers[@]:i:cores}"; do
+    fuzz_one "$f" &
+    pids+=($!)
+  done
+  for pid in "${pids[@]}"; do wait "$pid" || failed=1; done
+done
+for f in "${fuzzers[@]}"; do
+  cat "$build/$f.report"
+  cat "$build/$f.errors" >&2
 done
 exit $failed
