@@ -10,17 +10,6 @@ namespace {
 
 mjtNum norm3(const mjtNum* v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
-// Whether the sphere of `r` around `c` comes within the box [lo, hi].
-template <class Box>
-bool sphereNearBox(const mjtNum* c, mjtNum r, const Box& b) {
-  mjtNum sq = 0;
-  for (int k = 0; k < 3; ++k) {
-    const mjtNum e = std::max({b.lo[k] - c[k], mjtNum(0), c[k] - b.hi[k]});
-    sq += e * e;
-  }
-  return sq <= r * r;
-}
-
 size_t find(std::vector<size_t>& parent, size_t i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];
   return i;
@@ -64,6 +53,15 @@ void Sleeper::hold(mjData* d, const Payload& p) {
   std::copy(p.q.begin(), p.q.end(), d->qpos + p.qadr);
   std::fill_n(d->qvel + p.dadr, 6, 0.0);
   std::fill_n(d->qacc_warmstart + p.dadr, 6, 0.0);
+}
+
+bool Sleeper::sphereNearBox(const mjtNum* c, mjtNum r, const Box& b) {
+  mjtNum sq = 0;
+  for (int k = 0; k < 3; ++k) {
+    const mjtNum e = std::max({b.lo[k] - c[k], mjtNum(0), c[k] - b.hi[k]});
+    sq += e * e;
+  }
+  return sq <= r * r;
 }
 
 bool Sleeper::nearAsleep(const mjModel* m, const mjData* d, int geom, const Payload& p) const {

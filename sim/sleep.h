@@ -61,6 +61,8 @@ class Sleeper {
     Box box;                    // its bounding sphere's box, the margin added
   };
   static void boxOf(const mjModel* m, const mjData* d, Payload& p);
+  // Whether the sphere of radius r around c comes within box b.
+  static bool sphereNearBox(const mjtNum* c, mjtNum r, const Box& b);
   // Its geom's collision as compiled (on) or as asleep (off).
   static void collide(mjModel* m, const Payload& p, bool on);
   // Back where it sleeps, at rest, with no warm start.
