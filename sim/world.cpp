@@ -9,7 +9,7 @@
 namespace pegaso::sim {
 
 World::World(const Scenario& s, const SimSpec& sim, const RenderSpec& render, uint64_t seed)
-    : domain_(Domain::fromScenario(s)), seed_(seed), mjcf_(buildMjcf(s, sim, render, seed)) {
+    : domain_(Domain::fromScenario(s)), mjcf_(buildMjcf(s, sim, render, seed)) {
   installMujocoHooks();
   model_ = loadModel({{kWorldFile, mjcf_}, {kArmFile, armMjcf()}}, kWorldFile);
   data_ = makeData(model_.get());
@@ -28,6 +28,21 @@ World::World(const Scenario& s, const SimSpec& sim, const RenderSpec& render, ui
   index_.places.home_ee = eePosition();
   for (int j = 0; j < kArmJoints; ++j) bias_[j] = data_->qfrc_bias[index_.arm_dof[j]];
   if (sim.sleep) sleeper_ = std::make_unique<Sleeper>(model_.get(), index_);
+}
+
+World::World(const World& o)
+    : domain_(o.domain_),
+      mjcf_(o.mjcf_),
+      model_(mj_copyModel(nullptr, o.model_.get())),
+      index_(o.index_),
+      bias_(o.bias_),
+      scratch_(o.scratch_),
+      jacobian_(o.jacobian_),
+      sleeper_(o.sleeper_ ? std::make_unique<Sleeper>(*o.sleeper_) : nullptr),
+      steps_(o.steps_) {
+  if (!model_) throw MujocoError("the model could not be copied");
+  data_ = makeData(model_.get());
+  mj_copyData(data_.get(), model_.get(), o.data_.get());
 }
 
 void World::advance(int n) {

@@ -31,6 +31,11 @@ class World {
   // InputError when the ground payloads find no room, MujocoError when the
   // model does not compile.
   World(const Scenario& s, const SimSpec& sim, const RenderSpec& render, uint64_t seed);
+  // A copy that goes on from where `o` is, bit for bit as `o` would: its own
+  // model and data (mj_copyModel, mj_copyData) and sleeping islands; no
+  // watcher (watchSteps).
+  World(const World& o);
+  World& operator=(const World&) = delete;
   World(World&&) noexcept = default;
   World& operator=(World&&) noexcept = default;
 
@@ -43,7 +48,6 @@ class World {
   const ModelIndex& index() const { return index_; }
   // The generated world.xml (assets/arm.xml is included by name).
   const std::string& mjcf() const { return mjcf_; }
-  uint64_t seed() const { return seed_; }
   // The physics step (s) and the full qpos now (arm and payloads, model order).
   double timestep() const { return model_->opt.timestep; }
   std::vector<double> qpos() const;
@@ -133,7 +137,6 @@ class World {
   void addHeldLoad();
 
   Domain domain_;
-  uint64_t seed_;
   std::string mjcf_;
   ModelPtr model_;
   DataPtr data_;

@@ -64,14 +64,22 @@ void BM_Settle(benchmark::State& state) {
 }
 BENCHMARK(BM_Settle)->Unit(benchmark::kMillisecond);
 
+// Arg: the buffer (0 the model's, 1 the observations' 640 x 480).
 void BM_MakeRenderer(benchmark::State& state) {
   sim::World w(expressPallet(), expressPallet().sim, expressPallet().vision, expressPallet().seed);
+  sim::RenderOptions options;
+  if (state.range(0) == 1) options.width = 640, options.height = 480;
   for (auto _ : state) {
-    sim::Renderer r(w.model());
+    sim::Renderer r(w.model(), options);
     benchmark::DoNotOptimize(&r);
   }
 }
-BENCHMARK(BM_MakeRenderer)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_MakeRenderer)
+    ->ArgName("fit")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // "l1", "p12": a letter and a number.
 std::string numbered(char letter, int i) {
@@ -136,11 +144,14 @@ void BM_TrueState(benchmark::State& state) {
 }
 BENCHMARK(BM_TrueState);
 
-// One frame: args width, height, camera (0 top, 1 side).
+// One frame: args width, height, camera (0 top, 1 side), buffer (0 the
+// model's, 1 the frame's size: the observations' renderer).
 void BM_Render(benchmark::State& state) {
   sim::World w(expressPallet(), expressPallet().sim, expressPallet().vision, expressPallet().seed);
   w.settle();
-  sim::Renderer r(w.model());
+  sim::RenderOptions options;
+  if (state.range(3) == 1) options.width = state.range(0), options.height = state.range(1);
+  sim::Renderer r(w.model(), options);
   const int width = static_cast<int>(state.range(0)), height = static_cast<int>(state.range(1));
   const char* camera = state.range(2) == 0 ? "top" : "side";
   state.SetLabel(camera);
@@ -148,11 +159,9 @@ void BM_Render(benchmark::State& state) {
   state.counters["frames/s"] = benchmark::Counter(state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Render)
-    ->ArgNames({"w", "h", "cam"})
-    ->Args({640, 480, 0})
-    ->Args({640, 480, 1})
-    ->Args({320, 240, 0})
-    ->Args({320, 240, 1})
+    ->ArgNames({"w", "h", "cam", "fit"})
+    ->ArgsProduct({{640}, {480}, {0, 1}, {0, 1}})
+    ->ArgsProduct({{320}, {240}, {0, 1}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();  // llvmpipe rasterises on worker threads
 

@@ -20,6 +20,7 @@
 #include "bench/physics/acting.h"
 #include "bench/physics/clip_recorder.h"
 #include "bench/physics/frame_png.h"
+#include "bench/physics/perceive_scene.h"
 #include "bench/scenario/state_json.h"
 #include "bench/scenario/yaml.h"
 #include "reasoning/text.h"
@@ -126,7 +127,8 @@ int exec(const ExecOptions& o) {
   world.settle();
   physics::Actor actor(s, world, seed);
   std::unique_ptr<sim::Renderer> renderer;
-  if (o.frames) renderer = std::make_unique<sim::Renderer>(world.model());
+  if (o.frames)
+    renderer = std::make_unique<sim::Renderer>(world.model(), physics::viewRendering(s));
   Files frames;
   nlohmann::json actions = nlohmann::json::array();
   executePlan(s, d, plan, world, actor, renderer.get(), actions, frames);

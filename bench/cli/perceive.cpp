@@ -142,7 +142,7 @@ void addPerceive(CLI::App& app, Runner* selected) {
       if (!opts->out.empty()) io::checkOutputFolder(opts->out, "--out");
       sim::World world(s, s.sim, s.vision, seed);
       world.settle();
-      sim::Renderer renderer(world.model());
+      sim::Renderer renderer(world.model(), physics::viewRendering(s));
       std::mt19937_64 rng(seed);
       const std::vector<vision::View> views = physics::renderViews(renderer, world, s, &rng);
       const vision::Perceiver perceiver(physics::visionScene(s, world));

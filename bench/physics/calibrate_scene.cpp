@@ -26,7 +26,7 @@ SceneCalibration calibrateScene(const ScenarioFile& s, int64_t samples, uint64_t
   SensorTally tally(std::move(bin_edges));
   sim::World world(s, s.sim, s.vision, seed);
   world.settle();
-  sim::Renderer renderer(world.model());
+  sim::Renderer renderer(world.model(), viewRendering(s));
   const vision::Perceiver perceiver(visionScene(s, world));
   std::mt19937_64 draws(seed), noise(seed ^ 0x9e3779b97f4a7c15ULL);
   SceneCalibration c;

@@ -47,6 +47,10 @@ vision::SceneSpec visionScene(const Scenario& s, const sim::World& w) {
   return spec;
 }
 
+sim::RenderOptions viewRendering(const ScenarioFile& s) {
+  return {.width = s.vision.width, .height = s.vision.height};
+}
+
 std::vector<vision::View> renderViews(sim::Renderer& r, sim::World& w, const ScenarioFile& s,
                                       std::mt19937_64* rng) {
   std::vector<vision::View> views;

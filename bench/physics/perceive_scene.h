@@ -25,6 +25,10 @@ vision::View toView(const sim::Frame& f);
 // EEAt rule of sim/truth.h with the world's home tip.
 vision::SceneSpec visionScene(const Scenario& s, const sim::World& w);
 
+// The renderer of the scenario's views: its buffer is their size (the same
+// pixels as the model's larger buffer, less of it to clear and resolve).
+sim::RenderOptions viewRendering(const ScenarioFile& s);
+
 // The scenario's cameras (vision.cameras at vision.width x height) as
 // views of the world now; with `rng`, the scenario's vision.noise is added
 // from it (vision/noise.h).

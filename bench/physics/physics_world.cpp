@@ -2,13 +2,17 @@
 
 #include <algorithm>
 #include <chrono>
+#include <deque>
+#include <mutex>
 #include <opencv2/imgproc.hpp>
+#include <string>
 #include <utility>
 
 #include "bench/io/output.h"
 #include "bench/physics/internal/physics_world_impl.h"
 #include "bench/physics/perceive_scene.h"
 #include "reasoning/clock.h"
+#include "sim/mjcf.h"
 #include "sim/mujoco_handles.h"
 #include "vision/annotate.h"
 
@@ -20,14 +24,46 @@ namespace {
 // (docs/design.md, "Determinism").
 constexpr uint64_t kNoiseStream = 0x6a09e667f3bcc909ull;
 
-// The world of `s`, built and settled; `setup` gets both times.
+// Settled worlds kept for the process (docs/design.md, "Monte Carlo"):
+// settling is a pure function of the model and of what else a World reads
+// from its scenario (the sleep switch, the landmarks' stack limits), so a
+// run whose model is a settled one's gets a copy of it. The oldest goes
+// when kSettledKept are kept (ground payloads placed by the seed make a
+// model per run).
+constexpr size_t kSettledKept = 8;
+
+std::string settledKey(const ScenarioFile& s, uint64_t seed) {
+  std::string key = sim::buildMjcf(s, s.sim, s.vision, seed);
+  key += s.sim.sleep ? "\nsleep" : "\nawake";
+  for (const LandmarkSpec& l : s.landmarks)
+    key += "\n" + l.name + ' ' + std::to_string(l.max_stack);
+  return key;
+}
+
+// The world of `s`, built and settled, or copied from the one settled
+// before; `setup` gets the times (a copy's is its build, with no settle).
 sim::World settledWorld(const ScenarioFile& s, uint64_t seed, SetupSeconds& setup) {
+  static std::mutex mutex;
+  static std::deque<std::pair<std::string, sim::World>> kept;
   auto t0 = Clock::now();
+  std::string key = settledKey(s, seed);
+  {
+    std::lock_guard lock(mutex);
+    for (const auto& [k, w] : kept)
+      if (k == key) {
+        sim::World copy(w);
+        setup.build = secondsSince(t0);
+        return copy;
+      }
+  }
   sim::World w(s, s.sim, s.vision, seed);
   setup.build = secondsSince(t0);
   t0 = Clock::now();
   w.settle();
   setup.settle = secondsSince(t0);
+  std::lock_guard lock(mutex);
+  if (kept.size() == kSettledKept) kept.pop_front();
+  kept.emplace_back(std::move(key), w);
   return w;
 }
 
@@ -50,7 +86,7 @@ PhysicsWorld::Impl::Impl(const ScenarioFile& scenario, uint64_t run_seed)
       seed(run_seed),
       world(settledWorld(s, seed, setup)),
       actor(s, world, seed),
-      renderer(world.model()),
+      renderer(world.model(), viewRendering(s)),
       perceiver(visionScene(s, world)),
       noise_rng(seed ^ kNoiseStream) {}
 

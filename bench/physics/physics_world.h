@@ -46,7 +46,9 @@ struct PhysicsWorldCounts {
 
 // Building the world, before the closed loop starts (not in truth().seconds).
 struct SetupSeconds {
-  double build = 0;   // the model compiled, the data placed
+  // The model compiled and the data placed, or a settled world copied
+  // (docs/design.md, "Monte Carlo"); then settle is 0.
+  double build = 0;
   double settle = 0;  // sim::kSettleSteps physics steps
 };
 

@@ -168,6 +168,20 @@ TEST_F(Render, ShadowsCanBeAskedFor) {
   EXPECT_GT(darker, 50);
 }
 
+// The observations' renderer has a buffer of the frame's size: a smaller
+// buffer to clear, and the same pixels and depths as the model's buffer.
+TEST_F(Render, ABufferOfTheFramesSizeDrawsTheSamePixels) {
+  for (auto [width, height] : {std::pair{640, 480}, std::pair{320, 240}}) {
+    Renderer fitted(w.model(), {.width = width, .height = height});
+    for (const char* cam : {"top", "side"}) {
+      Frame a = r.render(w, cam, width, height), b = fitted.render(w, cam, width, height);
+      EXPECT_EQ(a.rgb, b.rgb) << cam << " " << width;
+      EXPECT_EQ(a.depth, b.depth) << cam << " " << width;
+    }
+    EXPECT_THROW(fitted.render(w, "top", width + 1, height), std::invalid_argument);
+  }
+}
+
 TEST_F(Render, RejectsUnknownCamerasAndOversizedFrames) {
   EXPECT_THROW(r.render(w, "nowhere", 64, 48), std::invalid_argument);
   EXPECT_THROW(r.render(w, "top", 100000, 48), std::invalid_argument);

@@ -119,6 +119,33 @@ TEST(World, SteppingIsDeterministicAndIndependentOfHowItIsSplit) {
   for (int i = 0; i < 3 * a.model()->nbody; ++i) EXPECT_EQ(a.data()->xpos[i], c.data()->xpos[i]);
 }
 
+// A run's world is a copy of the scenario's settled one (the Monte Carlo's
+// cache of settled worlds): it must go on as the original would, sleeping
+// islands and all, and neither may disturb the other.
+TEST(World, ACopyGoesOnBitForBitAsTheOriginal) {
+  World a(testing::mixedScenario(), {}, {}, 3);
+  a.settle();
+  ASSERT_NE(a.sleeper(), nullptr);
+  ASSERT_GT(a.sleeper()->asleepCount(), 0);
+  World b(a);
+  EXPECT_EQ(b.sleeper()->asleepCount(), a.sleeper()->asleepCount());
+  EXPECT_NE(b.model(), a.model());
+  // The copy moves first, the arm reaching into the towers' room.
+  const std::array<double, kArmJoints> target{0.3, -0.4, 0.2, 0.5, -0.1, 0.3, 0.2};
+  for (World* w : {&b, &a}) {
+    w->setArmTarget(target);
+    w->step(600);
+  }
+  for (int i = 0; i < a.model()->nq; ++i) EXPECT_EQ(a.data()->qpos[i], b.data()->qpos[i]) << i;
+  for (int i = 0; i < a.model()->nv; ++i) EXPECT_EQ(a.data()->qvel[i], b.data()->qvel[i]) << i;
+  for (int g = 0; g < a.model()->ngeom; ++g)
+    EXPECT_EQ(a.model()->geom_contype[g], b.model()->geom_contype[g]) << g;
+  EXPECT_EQ(a.sleeper()->wakes(), b.sleeper()->wakes());
+  EXPECT_EQ(a.sleeper()->sleeps(), b.sleeper()->sleeps());
+  EXPECT_EQ(a.steps(), b.steps());
+  EXPECT_EQ(a.trueState(), b.trueState());
+}
+
 TEST(World, EngagedGraspCarriesThePayloadWithoutAJump) {
   World w(testing::singleScenario(), {}, {}, 1);
   w.settle();
