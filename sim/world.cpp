@@ -204,6 +204,13 @@ Vec3 World::eePosition() const {
   return {p[0], p[1], p[2]};
 }
 
+std::array<double, 7> World::payloadPose(int x) const {
+  const int b = index_.payload_body[x];
+  const mjtNum* p = data_->xpos + 3 * b;
+  const mjtNum* q = data_->xquat + 4 * b;
+  return {p[0], p[1], p[2], q[0], q[1], q[2], q[3]};
+}
+
 PayloadExtent World::payloadExtent(int x) const {
   return sim::payloadExtent(model_.get(), data_.get(), index_, x);
 }

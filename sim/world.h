@@ -110,6 +110,9 @@ class World {
   // Positions in the world frame (m): the tool tip, a payload's centre.
   Vec3 eePosition() const;
   PayloadExtent payloadExtent(int x) const;
+  // Payload x's body pose in the world frame: position (m), then the
+  // orientation as a unit quaternion (w, x, y, z).
+  std::array<double, 7> payloadPose(int x) const;
   // Where goTo(y) puts the tool tip: kApproachClearance above the top of a
   // payload or the surface of a landmark, or the home tip for l0.
   Vec3 preGraspPosition(PlaceId y) const;

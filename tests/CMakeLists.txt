@@ -64,6 +64,11 @@ if(TARGET pegaso)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/mc/runs_pandas_test.py
                    $<TARGET_FILE:pegaso> ${PROJECT_SOURCE_DIR})
   set_tests_properties(runs_pandas PROPERTIES LABELS "bench;cli;pandas" TIMEOUT 300)
+  # bench/mc/paired.py on a physics MC's runs and on copies changed in known ways.
+  add_test(NAME mc_paired
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/mc/paired_test.py
+                   $<TARGET_FILE:pegaso> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(mc_paired PROPERTIES LABELS "bench;cli;paired" TIMEOUT 300)
   # bench/slurm on a private single-node Slurm cluster started in a temporary
   # folder (bench/quickstart.sh test installs slurm-wlm and munge).
   add_test(NAME slurm

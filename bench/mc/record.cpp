@@ -99,6 +99,7 @@ std::string toJsonLine(const RunRecord& r) {
     injected[kindName(static_cast<Kind>(k))] = write(r.injected[k], kTallyKeys);
   j["injected"] = injected;
   writeKeys(j, r, kRunTailKeys);
+  if (r.final_poses) j["final_poses"] = *r.final_poses;
   j["seconds"] = toJson(r.seconds);
   return j.dump();
 }
@@ -114,6 +115,7 @@ RunRecord fromJson(const nlohmann::json& j) {
   for (int k = 0; k < kKinds; ++k)
     r.injected[k] = read<Tally>(j.at("injected").at(kindName(static_cast<Kind>(k))), kTallyKeys);
   readKeys(j, r, kRunTailKeys);
+  if (j.contains("final_poses")) r.final_poses = j.at("final_poses");
   r.seconds = read<RunSeconds>(j.at("seconds"), kSecondsKeys);
   return r;
 }

@@ -75,7 +75,11 @@ struct RunRecord {
   Tallies injected;
   int mismatches = 0;                    // over the run
   std::optional<std::string> sim_fault;  // the message, for stop_reason sim_fault
-  RunSeconds seconds;                    // the only field that varies between runs of one seed
+  // In a physical world, each payload's pose when the run ended, by name:
+  // [x, y, z, qw, qx, qy, qz] (m, unit quaternion), each rounded to 1e-6;
+  // none, and no key in its line, in a model world or after a sim fault.
+  std::optional<nlohmann::json> final_poses;
+  RunSeconds seconds;  // the only field that varies between runs of one seed
 };
 
 // The record as one line of JSON (no line break), keys in a fixed order with

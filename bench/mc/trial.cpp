@@ -1,6 +1,7 @@
 #include "bench/mc/trial.h"
 
 #include <chrono>
+#include <cmath>
 #include <tuple>
 #include <utility>
 
@@ -16,6 +17,17 @@ using monitor::Truth;
 
 void addTallies(Tallies& to, const Tallies& from) {
   for (int k = 0; k < kKinds; ++k) to[k] += from[k];
+}
+
+// {payload: [x, y, z, qw, qx, qy, qz]}, each number rounded to 1e-6: a
+// micrometre, and a few microradians of turn.
+nlohmann::json posesJson(const Domain& d, const std::vector<std::array<double, 7>>& poses) {
+  nlohmann::json j = nlohmann::json::object();
+  for (size_t x = 0; x < poses.size(); ++x) {
+    auto& pose = j[d.name(static_cast<PlaceId>(x))] = nlohmann::json::array();
+    for (double v : poses[x]) pose.push_back(std::round(v * 1e6) / 1e6);
+  }
+  return j;
 }
 
 // The world's stages between two truths.
@@ -82,6 +94,7 @@ void Trial::runLoop(RunRecord& r, uint64_t seed) const {
   r.stop_reason = monitor::stopReasonName(result.stop);
   if (result.stop == monitor::StopReason::kSimFault) r.sim_fault = result.fault;
   r.mismatches = static_cast<int>(final.mismatches.size() - start.mismatches.size());
+  if (!final.poses.empty()) r.final_poses = posesJson(loop_.d, final.poses);
   r.seconds.reasoning = result.reasoning_seconds;  // the tasks' and the last choice's
   addStages(r.seconds, final.seconds, start.seconds);
 }

@@ -162,6 +162,8 @@ monitor::Truth PhysicsWorld::truth() const {
   t.history = m.actor.history();
   t.state = m.world.trueState();
   t.mismatches = m.actor.mismatches();
+  for (int x = 0; x < m.world.domain().numPayloads(); ++x)
+    t.poses.push_back(m.world.payloadPose(x));
   t.seconds = m.seconds;
   return t;
 }

@@ -4,6 +4,7 @@
 // observing.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -45,6 +46,9 @@ struct Truth {
   State state;                       // the true state now
   std::vector<Mismatch> mismatches;  // every mismatch so far
   StageSeconds seconds;              // the world's time so far
+  // A physical world's payload poses now, by Domain index: position (m),
+  // then the unit quaternion (w, x, y, z). Empty for a world without poses.
+  std::vector<std::array<double, 7>> poses;
 };
 
 }  // namespace pegaso::monitor

@@ -92,6 +92,20 @@ TEST(RunRecord, ABeliefOnlyWhenItHeldSeveralStates) {
   EXPECT_EQ(toJsonLine(back), line);
 }
 
+TEST(RunRecord, FinalPosesOnlyWhenTheWorldHadThemAndBeforeSeconds) {
+  RunRecord r = sample();
+  EXPECT_EQ(toJsonLine(r).find("\"final_poses\""), std::string::npos);
+  r.final_poses = nlohmann::json{{"p1", {0.412345, -0.1, 0.0525, 1.0, 0.0, 0.0, 0.0}}};
+  const std::string line = toJsonLine(r);
+  EXPECT_NE(line.find("\"sim_fault\":\"physics diverged\",\"final_poses\":{\"p1\":[0.412345,"
+                      "-0.1,0.0525,1.0,0.0,0.0,0.0]},\"seconds\":"),
+            std::string::npos)
+      << line;
+  const RunRecord back = fromJson(nlohmann::json::parse(line));
+  EXPECT_EQ(back.final_poses, r.final_poses);
+  EXPECT_EQ(toJsonLine(back), line);
+}
+
 TEST(RunRecord, AMissingKeyIsAnError) {
   auto j = nlohmann::json::parse(toJsonLine(sample()));
   j.erase("injected");

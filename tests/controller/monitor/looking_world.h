@@ -23,7 +23,11 @@ class LookingWorld : public World {
     looks_.pop_front();
     return {p, stateFromPercepts(d_, p)};
   }
-  Truth truth() const override { return {{}, truth_, {}, {}}; }
+  Truth truth() const override {
+    Truth t;
+    t.state = truth_;
+    return t;
+  }
 
   Plan executed;
   int observed = 0;

@@ -33,7 +33,11 @@ class ScriptedWorld : public World {
     looks_.pop_front();
     return {perceptsOf(d_, shown), shown};
   }
-  Truth truth() const override { return {{}, shown, {}, {}}; }
+  Truth truth() const override {
+    Truth t;
+    t.state = shown;
+    return t;
+  }
 
   std::vector<Action> executed;
   int fail_after = -1;  // throws on this execute call (0-based), if >= 0
