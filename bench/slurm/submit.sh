@@ -5,7 +5,8 @@
 # as a job that starts once every task has succeeded (--dependency=afterok)
 # and is cancelled when one fails (--kill-on-invalid-dep=yes). OUT then holds
 # what the unsharded `pegaso mc` would have written there (mc.json,
-# runs.jsonl.zst, summary.json; timing aside), the shard folders and logs/ (each
+# runs.jsonl.zst or, with --runs-format jsonl, runs.jsonl; summary.json;
+# timing aside), the shard folders and logs/ (each
 # job's output). Jobs run in the folder this script is called from.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -18,6 +19,8 @@ usage: bench/slurm/submit.sh --runs N --shards K --out DIR [options] SCENARIO [-
   --out DIR         OUT/shard-1..K, then the merged MC in OUT itself; logs in OUT/logs
   --seed S          the MC's seed (default: the scenario's)
   --world W         physics (default) or model
+  --runs-format F   zst (default: runs.jsonl.zst) or jsonl (plain runs.jsonl), for
+                    the shards and the merge
   --pegaso BIN      the pegaso binary, at the same path on every node
                     (default: this repository's build/bench/pegaso, else pegaso on PATH)
   --cpus J          CPUs per shard, pegaso mc --jobs J (default 1)
@@ -59,6 +62,8 @@ parse() {
           mc_opts+=("$1" "$2") ;;
         --world) [[ $2 == physics || $2 == model ]] || fail "--world is physics or model, not '$2'" usage
           mc_opts+=("$1" "$2") ;;
+        --runs-format) [[ $2 == zst || $2 == jsonl ]] || fail "--runs-format is zst or jsonl, not '$2'" usage
+          mc_opts+=("$1" "$2") merge_opts+=("$1" "$2") ;;
         --min-state-accuracy | --min-history-accuracy | --min-goal-rate | --junit) merge_opts+=("$1" "$2") ;;
         *) fail "unknown option $1" usage ;;
       esac

@@ -7,6 +7,7 @@
 # it. The merged mc.json is the unsharded MC's, and its runs.jsonl.zst
 # (decoded) and summary.json are too once timing is dropped (each line's `seconds`, the
 # summary's `timing`: docs/scenario-format.md, "Outputs of mc and merge").
+# With --runs-format jsonl, the shards and the merge write plain runs.jsonl.
 # A shard that fails cancels the merge, and submit.sh --wait fails.
 # Every daemon is stopped by its PID and the folder removed on exit, failure
 # included. bench/quickstart.sh test installs slurm-wlm, munge and
@@ -220,6 +221,21 @@ check_shards() {
   grep -q "\"shard\": \"1/1\"" "$out/mc.json" || fail "the merged mc.json is not shard 1/1"
 }
 
+# --runs-format jsonl: plain runs files in every shard and in the merge.
+check_plain_runs() {
+  local out=$tmp/work/plain k d
+  timeout 180 bash "$src/bench/slurm/submit.sh" --runs 30 --shards "$shards" --seed "$seed" \
+    --world model --runs-format jsonl --out "$out" --pegaso "$pegaso" --wait "$scenario" \
+    >"$tmp/log/plain.out" 2>&1 || fail "submit.sh --runs-format jsonl failed: $(cat "$tmp/log/plain.out")"
+  for ((k = 0; k <= shards; k++)); do
+    d=$out/shard-$k
+    ((k)) || d=$out
+    [ -f "$d/runs.jsonl" ] && [ ! -e "$d/runs.jsonl.zst" ] || fail "$d: not a plain runs.jsonl alone"
+  done
+  (($(wc -l <"$out/runs.jsonl") == 30)) || fail "the merged runs.jsonl holds $(wc -l <"$out/runs.jsonl") lines, not 30"
+  echo "slurm_test: --runs-format jsonl: plain runs files in the shards and the merge"
+}
+
 # A pegaso that fails on shard 2: the merge must be cancelled, submit.sh fail.
 check_failed_shard() {
   local fake=$tmp/work/failing-pegaso out=$tmp/work/failing status=0
@@ -255,4 +271,5 @@ grep -q '<testcase name="goal_rate"' "$tmp/work/sharded.xml" && ! grep -q '<fail
   fail "the merge's JUnit report lacks its passing goal_rate gate"
 check_shards "$tmp/work/sharded"
 compare "$tmp/work/whole" "$tmp/work/sharded"
+check_plain_runs
 check_failed_shard
