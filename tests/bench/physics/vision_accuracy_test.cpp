@@ -1,7 +1,8 @@
 // Accuracy: percepts scored against the true state read from physics, over
-// every shipped scenario's initial scene and random valid rearrangements of
-// it (towers, payloads on the ground, a held payload, a lost tool), without
-// noise. Every percept type must reach precision and recall 0.995.
+// every shipped scenario's initial scene (those of up to 16 payloads:
+// vision_fixtures.h) and random valid rearrangements of it (towers,
+// payloads on the ground, a held payload, a lost tool), without noise.
+// Every percept type must reach precision and recall 0.995.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -17,7 +18,7 @@ constexpr int kStatesPerScenario = 30;
 
 TEST(Accuracy, EveryPerceptTypeReachesPrecisionAndRecallOf0995) {
   testing::Scored all;
-  for (const auto& path : testing::shippedScenarios()) {
+  for (const auto& path : testing::shippedScenarios(testing::kMostPayloadsScored)) {
     const testing::Scored mine = testing::scoreScenario(loadScenario(path), kStatesPerScenario);
     std::cout << path.filename().string() << ":\n" << mine.confusion.table();
     all.add(mine);

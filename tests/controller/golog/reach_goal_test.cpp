@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <iterator>
 
 #include "bench/scenario/yaml.h"
 #include "controller/golog/parser.h"
 #include "controller/golog/task_choice.h"
+#include "tests/fixtures/paths.h"
 
 namespace pegaso {
 namespace {
@@ -41,9 +43,7 @@ TEST_P(ReachGoal, TopRankedInstancesReachTheGoal) {
   FAIL() << "no goal within " << sc.controller.max_tasks << " tasks:\n" << log;
 }
 
-INSTANTIATE_TEST_SUITE_P(Shipped, ReachGoal,
-                         ::testing::Values("express_pallet.yaml", "express_pallet_mismatch.yaml",
-                                           "single.yaml", "large.yaml"),
+INSTANTIATE_TEST_SUITE_P(Shipped, ReachGoal, ::testing::ValuesIn(fixtures::kShippedScenarios),
                          [](const auto& info) {
                            std::string n = info.param;
                            return n.substr(0, n.find('.'));
@@ -53,7 +53,7 @@ TEST(ReachGoal, EveryShippedScenarioIsCovered) {
   int n = 0;
   for (auto& e : std::filesystem::directory_iterator(std::string(PEGASO_SOURCE_DIR) + "/scenarios"))
     n += e.path().extension() == ".yaml";
-  EXPECT_EQ(n, 4);
+  EXPECT_EQ(n, std::size(fixtures::kShippedScenarios));
 }
 
 }  // namespace
