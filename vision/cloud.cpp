@@ -1,6 +1,7 @@
 #include "vision/cloud.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
@@ -23,6 +24,11 @@ int64_t voxelKey(int x, int y, int z) {
 
 // The filters' window (pixels, odd).
 constexpr int kWindow = 5;
+// denoiseColor's window, and the estimated sigma (levels of 255) from
+// which it filters: half the classes' tolerance (ColorOptions::max_distance,
+// 0.09 of full scale, 23 levels).
+constexpr int kColorWindow = 3;
+constexpr double kNoisyLevels = 12.0;
 
 // The depth median-filtered within each colour class, so that no depth edge
 // between classes blurs: the 5x5 median where the pixel's whole 5x5 window
@@ -73,6 +79,23 @@ cv::Rect classBox(const cv::Mat& labels) {
 
 }  // namespace
 
+cv::Mat denoiseColor(const cv::Mat& bgr) {
+  CV_Assert(bgr.type() == CV_8UC3);
+  cv::Mat median, change;
+  cv::medianBlur(bgr, median, kColorWindow);
+  cv::absdiff(bgr, median, change);
+  std::array<int64_t, 256> histogram{};
+  for (int r = 0; r < change.rows; ++r) {
+    const uint8_t* v = change.ptr<uint8_t>(r);
+    for (int i = 0; i < change.cols * change.channels(); ++i) ++histogram[v[i]];
+  }
+  const int64_t half = static_cast<int64_t>(change.total() * change.channels()) / 2;
+  int m = 0;  // the median change
+  for (int64_t seen = histogram[0]; seen <= half && m < 255; seen += histogram[++m]) {
+  }
+  return 1.4826 * m < kNoisyLevels ? bgr : median;
+}
+
 Cloud buildCloud(const std::vector<View>& views, const ColorClasses& classes, const SceneSpec& spec,
                  const CloudOptions& options) {
   const double hx = spec.pallet.size[0] / 2 + options.margin;
@@ -86,7 +109,7 @@ Cloud buildCloud(const std::vector<View>& views, const ColorClasses& classes, co
     const CameraModel& cam = view.camera;
     CV_Assert(view.depth.type() == CV_32F && view.depth.size() == view.bgr.size());
     cv::Mat labels;
-    classes.classify(view.bgr, labels);
+    classes.classify(denoiseColor(view.bgr), labels);
     // Only the box around the pixels of a class has points.
     const cv::Rect box = classBox(labels);
     for (int r = box.y; r < box.y + box.height; ++r) {

@@ -1,6 +1,6 @@
 // The coloured points of the scene: every pixel of a payload colour or of
-// the end effector, lifted to the world by its metric depth (median-filtered
-// among the pixels of its colour, against sensor noise) and the camera's
+// the end effector (classified in the colour image denoised), lifted to the world by its metric
+// depth (median-filtered among the pixels of its colour, against sensor noise) and the camera's
 // intrinsics, from every view at once; and their 3D clusters.
 #pragma once
 
@@ -37,6 +37,17 @@ struct Cloud {
   std::vector<cv::Mat> labels;
   std::vector<cv::Vec3d> origins;  // per view: its camera's optical centre
 };
+
+// The colour image as the classes read it (CV_8UC3): under heavy noise,
+// its 3x3 median per channel, so that a pixel's class comes from its
+// neighbourhood rather than its own noisy value; else the image itself.
+// The noise's sigma is estimated as for the depth, from the median change
+// the filter makes, scaled as for Gaussian noise (about 0.85 of the true
+// sigma); heavy is from 12 levels of 255, half the colour classes'
+// tolerance. Below that the filter, which rounds corners and thins the end
+// effector, costs more than it saves, and a noiseless image is left bit for
+// bit (docs/results.md, "Colour noise").
+cv::Mat denoiseColor(const cv::Mat& bgr);
 
 // The points of every view (views in order; their depth must be CV_32F).
 Cloud buildCloud(const std::vector<View>& views, const ColorClasses& classes, const SceneSpec& spec,

@@ -2,11 +2,13 @@
 // geon, look-alikes named by the belief, and sensor noise.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 
 #include "bench/physics/arrange_scene.h"
 #include "reasoning/percept.h"
 #include "tests/bench/physics/vision_fixtures.h"
+#include "vision/cloud.h"
 #include "vision/noise.h"
 
 namespace pegaso::vision {
@@ -136,6 +138,36 @@ TEST(Noise, TheSameSeedGivesTheSameImagesAndAnotherSeedOthers) {
   const State truth = rig.world.trueState();
   const Perception p = rig.perceiver.perceive(va, &truth);
   EXPECT_EQ(wrong(rig.world.domain(), truth, p.percepts), "");
+}
+
+// Root mean square of a - b over every pixel and channel (levels of 255).
+double rms(const cv::Mat& a, const cv::Mat& b) {
+  return cv::norm(a, b, cv::NORM_L2) / std::sqrt(static_cast<double>(a.total() * a.channels()));
+}
+
+TEST(Noise, ColourIsFilteredOnlyUnderHeavyNoise) {
+  for (const auto& path : testing::shippedScenarios(testing::kMostPayloadsScored)) {
+    Rig rig(loadScenario(path), 1);
+    std::mt19937_64 rng(7);
+    const auto clean = rig.views();
+    std::vector<View> mild = clean, heavy = clean;
+    for (auto& v : mild) addNoise(v, {0.05, 0}, rng);
+    for (auto& v : heavy) addNoise(v, {0.1, 0}, rng);
+    for (size_t i = 0; i < clean.size(); ++i) {
+      // A render, whose shading varies smoothly, and mild noise are left bit
+      // for bit.
+      EXPECT_EQ(cv::norm(denoiseColor(clean[i].bgr), clean[i].bgr, cv::NORM_INF), 0)
+          << path.filename() << " view " << i;
+      EXPECT_EQ(cv::norm(denoiseColor(mild[i].bgr), mild[i].bgr, cv::NORM_INF), 0)
+          << path.filename() << " view " << i;
+      // Noise of sigma 0.1 (25.5 levels): the filtered image is at least 2
+      // times nearer the render than the noisy one.
+      const double before = rms(heavy[i].bgr, clean[i].bgr);
+      const double after = rms(denoiseColor(heavy[i].bgr), clean[i].bgr);
+      EXPECT_GT(before, 20) << path.filename();
+      EXPECT_LT(after * 2, before) << path.filename() << " view " << i;
+    }
+  }
 }
 
 }  // namespace
