@@ -1,7 +1,8 @@
 // The coloured points of the scene: every pixel of a payload colour or of
-// the end effector (classified in the colour image denoised), lifted to the world by its metric
-// depth (median-filtered among the pixels of its colour, against sensor noise) and the camera's
-// intrinsics, from every view at once; and their 3D clusters.
+// the end effector (classified in the colour image denoised), lifted to the
+// world by its metric depth (median-filtered among the pixels of its colour,
+// against sensor noise) and the camera's intrinsics, from every view at
+// once; and their 3D clusters.
 #pragma once
 
 #include <cstdint>
