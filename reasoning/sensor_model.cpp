@@ -97,9 +97,21 @@ double LikelihoodTable::maxOn(int x) const {
   return *std::max_element(row, row + places_ + 1);
 }
 
+std::array<double, 2> LikelihoodTable::clearFactors(PlaceId y) const {
+  const auto at = std::find(clear_places_.begin(), clear_places_.end(), y);
+  return at == clear_places_.end() ? std::array<double, 2>{1.0, 1.0}
+                                   : clear_[at - clear_places_.begin()];
+}
+
 double LikelihoodTable::maxRest() const {
   double l = *std::max_element(holding_.begin(), holding_.end()) *
              *std::max_element(ee_.begin(), ee_.end());
+  for (const auto& f : clear_) l *= std::max(f[0], f[1]);
+  return l;
+}
+
+double LikelihoodTable::maxHoldingAndClear() const {
+  double l = *std::max_element(holding_.begin(), holding_.end());
   for (const auto& f : clear_) l *= std::max(f[0], f[1]);
   return l;
 }

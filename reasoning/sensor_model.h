@@ -82,8 +82,15 @@ class LikelihoodTable {
     return on_[static_cast<size_t>(x) * (places_ + 1) + support + 1];
   }
   double maxOn(int x) const;
+  // The factor of the end effector at y.
+  double ee(PlaceId y) const { return ee_[y]; }
+  // Place y's isClear factors when clear and when occupied (1, 1 when no
+  // percept reads it).
+  std::array<double, 2> clearFactors(PlaceId y) const;
   // The largest product of the holding, end effector and clear factors.
   double maxRest() const;
+  // The largest product of the holding and clear factors.
+  double maxHoldingAndClear() const;
 
  private:
   int places_ = 0;

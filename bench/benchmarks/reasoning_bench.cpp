@@ -1,13 +1,15 @@
 // Expected probability and diagnosis against the plan length n = 4, 8, 16,
 // 32 on the 8-payload, 6-landmark scenario (scenarios/large.yaml), the
 // forward DP over distinct states against plain leaf enumeration (the test
-// oracle) where the latter finishes, and diagnosis from a belief of up to 16
-// states. Counters: leaves of the event tree and distinct final states.
+// oracle) where the latter finishes, diagnosis from a belief of up to 16
+// states, and what vision alone supports at 8, 16 and 32 payloads. Counters: leaves of the event
+// tree and distinct final states.
 #include <benchmark/benchmark.h>
 
 #include "bench/scenario/yaml.h"
 #include "reasoning/diagnosis.h"
 #include "reasoning/expected_probability.h"
+#include "reasoning/percepts_belief.h"
 #include "tests/reasoning/leaf_oracle.h"
 
 namespace pegaso {
@@ -186,6 +188,41 @@ void BM_DiagnoseBelief(benchmark::State& st) {
   st.counters["state_posterior"] = g.state_posterior;
 }
 
+// What vision alone supports (percepts_belief.h) in the initial scene of
+// large.yaml, sixteen.yaml or thirty_two.yaml (range(0) 8, 16, 32
+// payloads), weighed by noisySensor(), every percept known with one isOn
+// percept in 50 reversed (range(1) 0), or only where the end effector is
+// and what it holds (range(1) 1: every support open, ties everywhere).
+void BM_PerceptsBelief(benchmark::State& st) {
+  const char* file = st.range(0) == 8 ? "large" : st.range(0) == 16 ? "sixteen" : "thirty_two";
+  const ScenarioFile s =
+      loadScenario(std::string(PEGASO_SOURCE_DIR "/scenarios/") + file + ".yaml");
+  const Domain d = Domain::fromScenario(s);
+  Percepts ps = perceptsOf(d, State::initial(d, s));
+  int reversed = 0;
+  for (size_t i = 0; i < ps.size(); ++i) {
+    Percept& p = ps[i];
+    if (st.range(1) == 1 && p.kind != PerceptKind::kIsEEAt && p.kind != PerceptKind::kIsHolding)
+      p.value = PerceptValue::kUnknown;
+    else if (st.range(1) == 0 && p.kind == PerceptKind::kIsOn && i % 50 == 7) {
+      p.value = p.value == PerceptValue::kTrue ? PerceptValue::kFalse : PerceptValue::kTrue;
+      ++reversed;
+    }
+  }
+  const SensorModel sensor = noisySensor();
+  PerceptsBelief b;
+  for (auto _ : st) {
+    b = perceptsBelief(d, sensor, ps);
+    benchmark::DoNotOptimize(b);
+  }
+  st.counters["reversed"] = reversed;
+  st.counters["complete"] = b.complete;
+  st.counters["states"] = static_cast<double>(b.belief.worlds.size());
+  st.counters["dropped"] = b.dropped;
+  st.counters["first_is_initial"] =
+      !b.belief.worlds.empty() && b.belief.worlds[0].first == State::initial(d, s);
+}
+
 // Leaf enumeration, where the tree is small enough to list.
 constexpr double kMaxLeaves = 2e6;
 
@@ -247,6 +284,10 @@ BENCHMARK(BM_DiagnoseLikelihood)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DiagnoseBelief)
     ->ArgsProduct({{8, 32}, {1, 4, 16}, {0, 1}})
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PerceptsBelief)
+    ->ArgNames({"payloads", "partial"})
+    ->ArgsProduct({{8, 16, 32}, {0, 1}})
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_EvaluatePlanLeaves)->RangeMultiplier(2)->Range(4, 32)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DiagnoseLeaves)->RangeMultiplier(2)->Range(4, 32)->Unit(benchmark::kMicrosecond);
