@@ -128,7 +128,8 @@ void settings(YAML::Emitter& out, const ScenarioFile& s) {
   out << YAML::Key << "max_traces" << YAML::Value << c.max_traces;
   out << YAML::Key << "observe" << YAML::Value << c.observe;
   out << YAML::Key << "look_again_below" << YAML::Value << Num{c.look_again_below};
-  out << YAML::Key << "max_looks" << YAML::Value << c.max_looks << YAML::EndMap;
+  out << YAML::Key << "max_looks" << YAML::Value << c.max_looks;
+  out << YAML::Key << "doubt_ratio" << YAML::Value << Num{c.doubt_ratio} << YAML::EndMap;
   const auto& v = s.vision;
   out << YAML::Key << "vision" << YAML::Value << YAML::Flow << YAML::BeginMap;
   out << YAML::Key << "cameras" << YAML::Value;

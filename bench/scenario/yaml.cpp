@@ -328,7 +328,7 @@ class Parser {
 
   void controller(const Field& f) {
     auto e = f.entries({"min_safety", "max_tasks", "max_depth", "max_traces", "observe",
-                        "look_again_below", "max_looks"},
+                        "look_again_below", "max_looks", "doubt_ratio"},
                        {});
     auto& c = s_.controller;
     if (auto* v = find(e, "min_safety")) c.min_safety = v->numberIn(0, 1);
@@ -344,6 +344,7 @@ class Parser {
     if (again) c.look_again_below = again->numberIn(0, 1);
     if (auto* v = find(e, "max_looks"))
       c.max_looks = within(*v, v->positiveInt(), 1, kMaxLooks, "", "an observation that ends");
+    if (auto* v = find(e, "doubt_ratio")) c.doubt_ratio = v->nonNegative();
     // A second look needs room for it (docs/scenario-format.md, "Validation").
     if (again && c.look_again_below > 0 && c.max_looks < 2)
       again->fail("above 0 looks again only with max_looks 2 or more (max_looks is " +

@@ -13,6 +13,10 @@ struct ControllerSpec {
   std::string observe = "after_task";
   double look_again_below = 0;  // look again while the state posterior is under this
   int max_looks = 1;            // looks per observation, the first included
+  // Doubt a consistent diagnosis when the best state vision alone supports
+  // makes the percepts this many times likelier than the explained state
+  // does (0: never).
+  double doubt_ratio = 0;
   bool operator==(const ControllerSpec&) const = default;
 };
 

@@ -66,6 +66,8 @@ const char* beliefSourceName(BeliefSource b) {
       return "perceived";
     case BeliefSource::kExpected:
       return "expected";
+    case BeliefSource::kDoubted:
+      return "doubted";
   }
   return "?";
 }
@@ -84,6 +86,7 @@ MonitorSettings MonitorSettings::fromSpec(const golog::ControllerSpec& c, const 
   s.observe_each_action = c.observe == "after_action";
   s.look_again_below = c.look_again_below;
   s.max_looks = c.max_looks;
+  s.doubt_ratio = c.doubt_ratio;
   return s;
 }
 
@@ -104,6 +107,9 @@ class Monitor::Impl {
   Diagnosis lookAndDiagnose(World& world, const Belief& from, Plan since, TaskRecord& r) const;
   // Whether to look again after `looks` looks at one point gave g.
   bool lookAgain(const Diagnosis& g, int looks) const;
+  // Whether vision alone supports the percepts of all looks at this point
+  // (`seen`) far better than g's explained state (r.vision, r.doubted).
+  void judge(const Diagnosis& g, const Percepts& seen, TaskRecord& r) const;
   // The diagnosis of k's percepts after its plan from its belief, remembered.
   Diagnosis diagnoseFrom(const BeliefPlanKey& k) const;
   // The belief after r (r.belief_source, belief_dropped).
@@ -114,6 +120,7 @@ class Monitor::Impl {
   const golog::Goal& goal_;
   const FailureModel& model_;
   MonitorSettings settings_;
+  bool exact_sensor_;
   // What the monitor remembers, each for this many keys at most.
   static constexpr size_t kRemembered = 4096;
   mutable golog::TaskChoiceMemo choices_;
@@ -138,6 +145,7 @@ Monitor::Impl::Impl(const Domain& d, const golog::Library& lib, const golog::Goa
       goal_(goal),
       model_(model),
       settings_(std::move(settings)),
+      exact_sensor_(settings_.sensor.isExact()),
       choices_(lib, goal, model, settings_.choice),
       diagnoses_(kRemembered) {}
 
@@ -164,7 +172,7 @@ void Monitor::Impl::actAndLook(World& world, const Belief& belief, TaskRecord& r
     if (!last && !settings_.observe_each_action) continue;
     r.diagnosis =
         lookAndDiagnose(world, from, Plan(trace.begin() + first, trace.begin() + i + 1), r);
-    if (!r.diagnosis.consistent) break;
+    if (!r.diagnosis.consistent || r.doubted) break;
     chain.insert(chain.end(), r.diagnosis.best.event.begin(), r.diagnosis.best.event.end());
     p *= r.diagnosis.best.probability;
     r.diagnosis.best.event = chain;
@@ -192,8 +200,22 @@ Diagnosis Monitor::Impl::lookAndDiagnose(World& world, const Belief& from, Plan 
     if (!g.consistent && n > 1) g.perceived = stateFromPercepts(domain_, seen);
     r.looks.push_back({r.observation, r.executed, n, g.consistent,
                        g.consistent ? g.state_posterior : 0, g.state});
-    if (!lookAgain(g, n)) return g;
+    if (lookAgain(g, n)) continue;
+    const auto t1 = Clock::now();
+    judge(g, key.percepts, r);
+    r.reasoning_seconds += secondsSince(t1);
+    return g;
   }
+}
+
+void Monitor::Impl::judge(const Diagnosis& g, const Percepts& seen, TaskRecord& r) const {
+  r.vision = {};
+  r.doubted = false;
+  if (!g.consistent || exact_sensor_ || !(settings_.doubt_ratio > 0)) return;
+  r.vision = perceptsBelief(domain_, settings_.sensor, seen);
+  const double explained = perceptLikelihood(domain_, settings_.sensor, g.state, seen);
+  r.doubted =
+      !r.vision.belief.worlds.empty() && r.vision.likelihood > settings_.doubt_ratio * explained;
 }
 
 // An unexplained diagnosis is not looked at again: every leaf has
@@ -212,10 +234,15 @@ Diagnosis Monitor::Impl::diagnoseFrom(const BeliefPlanKey& k) const {
 }
 
 Belief Monitor::Impl::believe(TaskRecord& r) const {
-  if (r.diagnosis.consistent) {
+  if (r.diagnosis.consistent && !r.doubted) {
     r.belief_source = BeliefSource::kExplained;
     r.belief_dropped = r.diagnosis.posterior_dropped;
     return r.diagnosis.posterior;
+  }
+  if (r.doubted) {
+    r.belief_source = BeliefSource::kDoubted;
+    r.belief_dropped = r.vision.dropped;
+    return r.vision.belief;
   }
   if (r.diagnosis.perceived) {
     r.belief_source = BeliefSource::kPerceived;

@@ -4,7 +4,8 @@
 // position, the best safe instance that brings one out of it), execute its
 // trace blindly, observe, diagnose, replace the belief by the diagnosis's
 // posterior over the states after the trace (by the perceived state when the
-// observation is unexplained), up to max_tasks tasks.
+// observation is unexplained, by what the percepts alone support when the
+// diagnosis is doubted: docs/theory.md, "Doubt"), up to max_tasks tasks.
 #pragma once
 
 #include <functional>
@@ -19,6 +20,7 @@
 #include "reasoning/diagnosis.h"
 #include "reasoning/domain.h"
 #include "reasoning/failure_model.h"
+#include "reasoning/percepts_belief.h"
 #include "reasoning/scenario.h"
 #include "reasoning/sensor_model.h"
 
@@ -33,8 +35,10 @@ enum class BeliefSource {
   kExplained,  // the diagnosis's posterior, led by its explained state
   kPerceived,  // unexplained: the state the percepts fix
   kExpected,   // unexplained and the percepts fix no state: the trace's ideal outcome
+  kDoubted,    // explained far less well than vision alone explains it: the percepts' posterior
 };
-const char* beliefSourceName(BeliefSource b);  // "explained", "perceived", "expected"
+// "explained", "perceived", "expected", "doubted"
+const char* beliefSourceName(BeliefSource b);
 
 // One look at the scene and the diagnosis it took part in. Of the looks at
 // one point of the trace (docs/design.md, "The second look"), the n-th is
@@ -62,6 +66,12 @@ struct TaskRecord {
   // is how many looks `diagnosis` used.
   std::vector<Look> looks;
   BeliefSource belief_source = BeliefSource::kExplained;
+  // What the percepts alone support (docs/theory.md, "Doubt"): computed when
+  // the observation was explained under a soft sensor model with
+  // doubt_ratio above 0 (empty otherwise); `doubted` when the diagnosis was
+  // set aside for it.
+  PerceptsBelief vision;
+  bool doubted = false;
   // The belief after the task, most probable state first, and the share of
   // the posterior its pruning left out (Diagnosis::posterior_dropped).
   Belief belief_after;
@@ -106,6 +116,13 @@ struct MonitorSettings {
   // and diagnoses with every look's percepts (0: one look).
   double look_again_below = 0;
   int max_looks = 1;
+  // controller.doubt_ratio: a consistent diagnosis is doubted, and the
+  // belief becomes the percepts' own (percepts_belief.h), when the best
+  // state vision alone supports makes the percepts more than this many
+  // times likelier than the explained state does (0, the default: never;
+  // docs/results.md, "Doubt"). Under the exact model it never is: the
+  // explained state agrees with every percept.
+  double doubt_ratio = 0;
   // The scenario's controller block and its model's diagnosis preference.
   static MonitorSettings fromSpec(const golog::ControllerSpec& c, const ModelSpec& model);
 };

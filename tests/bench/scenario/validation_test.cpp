@@ -163,6 +163,7 @@ const Rule kRules[] = {
      {"controller.look_again_below", "max_looks 2 or more", "max_looks is 1"}},
     {"max_looks_not_positive", 30, {"controller.max_looks", "> 0"}},
     {"max_looks_too_large", 30, {"controller.max_looks", "1000", "outside [1, 100]"}},
+    {"doubt_ratio_negative", 30, {"controller.doubt_ratio", ">= 0, got -1"}},
     {"sensor_model_missing",
      31,
      {"vision.sensor_model", "sensor model file \"sensor/no_such_model.yaml\" not found",

@@ -1,6 +1,7 @@
 // The monitor's branches over a scripted world: the goal at the start, no
 // executable task, every instance refused, an unexplained observation, a
-// fall followed by recover, max_tasks, and a world fault.
+// diagnosis doubted and one not, a fall followed by recover, max_tasks, and
+// a world fault.
 #include "controller/monitor/monitor.h"
 
 #include <gtest/gtest.h>
@@ -150,6 +151,58 @@ TEST_F(Fixture, AnUnexplainedObservationThatFixesNoStateKeepsTheExpectedOne) {
   EXPECT_FALSE(r.tasks[0].diagnosis.consistent);
   EXPECT_EQ(r.tasks[0].belief_source, BeliefSource::kExpected);
   EXPECT_EQ(r.tasks[0].believed_after, r.tasks[0].chosen.ideal);
+}
+
+// A soft sensor model: every percept right with probability 0.95.
+SensorModel soft() {
+  SensorModel m;
+  for (auto& kind : m.rates) kind = {SensorRates{0.95, 0.05, 1, 1}};
+  return m;
+}
+
+TEST_F(Fixture, ADiagnosisVisionContradictsIsDoubtedAndThePerceptsBelieved) {
+  // p6 and p5 swapped on l2: under a soft model some history explains it
+  // (its state's percepts all but a dozen wrong), but the swapped state
+  // makes them far likelier.
+  const State odd =
+      state(R"({"towers": {"l1": ["p1", "p2", "p3"], "l2": ["p4", "p6", "p5"]}, "ee": "l0"})");
+  settings.max_tasks = 1;
+  settings.sensor = soft();
+  for (double ratio : {0.0, 1e6}) {
+    settings.doubt_ratio = ratio;
+    ScriptedWorld w(d, {odd});
+    RunResult r = run(w, initial);
+    ASSERT_EQ(r.tasks.size(), 1u);
+    const TaskRecord& t = r.tasks[0];
+    EXPECT_TRUE(t.diagnosis.consistent);
+    EXPECT_NE(t.diagnosis.state, odd);
+    if (ratio == 0) {
+      EXPECT_FALSE(t.doubted);
+      EXPECT_EQ(t.belief_source, BeliefSource::kExplained);
+      EXPECT_NE(t.believed_after, odd);
+      continue;
+    }
+    EXPECT_TRUE(t.doubted);
+    EXPECT_EQ(t.belief_source, BeliefSource::kDoubted);
+    EXPECT_EQ(t.believed_after, odd);
+    const Percepts seen = perceptsOf(d, odd);
+    EXPECT_GT(t.vision.likelihood,
+              1e6 * perceptLikelihood(d, settings.sensor, t.diagnosis.state, seen));
+  }
+}
+
+TEST_F(Fixture, ADiagnosisVisionAgreesWithIsNotDoubted) {
+  settings.max_tasks = 1;
+  settings.sensor = soft();
+  settings.doubt_ratio = 1e6;
+  ScriptedWorld w(d, {ideal(initial)});
+  RunResult r = run(w, initial);
+  ASSERT_EQ(r.tasks.size(), 1u);
+  EXPECT_FALSE(r.tasks[0].doubted);
+  EXPECT_EQ(r.tasks[0].belief_source, BeliefSource::kExplained);
+  ASSERT_FALSE(r.tasks[0].vision.belief.worlds.empty());
+  EXPECT_EQ(r.tasks[0].vision.belief.worlds.front().first, ideal(initial));
+  EXPECT_EQ(r.tasks[0].believed_after, ideal(initial));
 }
 
 TEST_F(Fixture, AFallIsDiagnosedAndRecoverBringsThePayloadBackFirst) {
