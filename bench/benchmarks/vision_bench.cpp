@@ -1,7 +1,7 @@
 // Vision: time per observation (both cameras, 640x480, from images to
 // percepts) on every shipped scenario's initial scene and on a rearranged
-// one with a held payload; the stages apart (colour classes and points,
-// detection); and a sweep of RGB and depth noise that prints how precision
+// one with a held payload; the stages apart (colour classes and points, the
+// colour filter, detection); and a sweep of RGB and depth noise that prints how precision
 // and recall of each percept type degrade, over a fixed set of rearranged
 // states of scenarios/express_pallet.yaml.
 #include <benchmark/benchmark.h>
@@ -19,6 +19,7 @@
 #include "sim/world.h"
 #include "tests/fixtures/random_towers.h"
 #include "tests/fixtures/world.h"
+#include "vision/cloud.h"
 #include "vision/noise.h"
 #include "vision/perceiver.h"
 #include "vision/score.h"
@@ -83,6 +84,20 @@ void pointsStage(benchmark::State& state) {
   for (auto _ : state) {
     vision::Cloud c = vision::buildCloud(scene.views, r.perceiver.classes(), r.perceiver.spec());
     benchmark::DoNotOptimize(c.points.data());
+  }
+}
+
+// The colour filter's estimate and, under heavy noise, its median: a view of
+// express_pallet's initial scene clean (range(0) 0) or with RGB noise of
+// 0.1 (range(0) 1).
+void denoiseStage(benchmark::State& state) {
+  Rig& r = rig("express_pallet.yaml");
+  vision::View view = r.scene().views.at(0);
+  std::mt19937_64 rng(3);
+  if (state.range(0) == 1) vision::addNoise(view, {0.1, 0}, rng);
+  for (auto _ : state) {
+    cv::Mat m = vision::denoiseColor(view.bgr);
+    benchmark::DoNotOptimize(m.data);
   }
 }
 
@@ -153,6 +168,11 @@ void registerAll() {
       ->Repetitions(15)
       ->ReportAggregatesOnly(true);
   benchmark::RegisterBenchmark("Stage/points", pointsStage)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("Stage/denoise", denoiseStage)
+      ->ArgName("noisy")
+      ->Arg(0)
+      ->Arg(1)
+      ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("Stage/detect", detectStage)->Unit(benchmark::kMillisecond);
   const std::pair<double, double> grid[] = {{0, 0},     {0.01, 0},   {0.02, 0},     {0.05, 0},
                                             {0.10, 0},  {0, 0.0005}, {0, 0.001},    {0, 0.002},
